@@ -1,0 +1,48 @@
+# grainbreak configuration: the paper's values (Sec. 4, SI units) and every choice we had to make.
+# Validated against workflow/schemas/config.schema.yaml before any job runs.
+# YAML note: write 5.25e+5, not 5.25e5 (YAML 1.1 reads the latter as a string).
+
+# Values printed in Sec. 4 that we take as printed (units converted to SI where printed wrongly).
+paper_constants:
+  R: 1.14e-3 # m, disc radius
+  C_N: 3.58 # N, tensile strength of a bonded contact
+  C_S: 0.7756 # N, brittle shear strength of a bonded contact
+  mu_s: 0.7 # -, sliding friction coefficient
+  M_C: 0.00585 # N*m: printed "N/m", but M_C bounds the moment M = k1m R^2 dw of (16), a N*m quantity
+
+# Values the paper leaves open, gives twice or leaves ambiguous: each is our named choice, listed in
+# the errata report (results/errata) with its effect on the results.
+choices:
+  # mu^m is printed twice in Sec. 4 ("mu^m = 0.55" and "mu^m = 0.02"). 0.02 is the order of magnitude
+  # of rolling-friction coefficients in the DEM work the paper cites; 0.55 is the alternative.
+  mu_m: 0.02
+  # k^L is listed among the parameters but no value is given. We tie it to k2s (ratio 1) so that it
+  # scales with the Fig. 5 / Fig. 6-7 stiffness level and does not change with alpha or beta.
+  kL_over_k2s: 1.0
+  # mu^L sigma^L is listed but not given. N/m, so that R mu^L sigma^L of (18) is a force. 1000 N/m
+  # puts the cap (1.14 N) far above the lateral force at breakage (0.06 N in Fig. 5): inactive.
+  muL_sigmaL: 1000.0
+  # Which rotational energy enters psi_after of (40): "paper_38" counts the two relative rotations
+  # that (38) lists (4-3, 3-1); "all_contacts" applies the stated disc rotations to all seven contacts
+  # through (19)-(22) (moments at 4-2, 2-1, 3-2 and the R(w_a + w_b) shear terms).
+  theta_b_energy: paper_38
+  # What a broken contact does in tension: "spring" = (14) as printed (k2n also in tension, as (40)
+  # assumes for the 3-2 contact); "none" = a broken contact carries no tensile force.
+  broken_contact_tension: spring
+  # Sign convention for reported values: displacements and forces are reported as the magnitude of
+  # the downward push and of the compressive force (the derivation uses the signed Delta < 0).
+
+# Parameter sets: k2s plus the ratios of Sec. 4 (k1n = alpha k2n, k2n = beta k2s, k1s = alpha k2s,
+# k1m = alpha k2s, k2m = k2s). Any model symbol may also be given directly and then wins.
+parameter_sets:
+  fig5: {alpha: 3.0, beta: 2.0, k2s: 5.25e+5}
+  fig6_alpha1.5: {alpha: 1.5, beta: 2.0, k2s: 5.25e+4}
+  fig6_alpha3: {alpha: 3.0, beta: 2.0, k2s: 5.25e+4}
+  fig7_beta0.6: {alpha: 3.0, beta: 0.6, k2s: 5.25e+4}
+  fig7_beta2: {alpha: 3.0, beta: 2.0, k2s: 5.25e+4}
+
+figures:
+  fig5:
+    parameter_set: fig5
+    # x-axis extent as a multiple of the larger breakage displacement of the two equation sets
+    delta_max_over_delta_b: 1.25
