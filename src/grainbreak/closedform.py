@@ -59,6 +59,7 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
     """
     K1e = _finite(_call(mod, "K1e", p), "K1e")
     K2e = _finite(_call(mod, "K2e", p), "K2e")
+    p = {**p, "K1e": K1e, "K2e": K2e}  # printed forms are written in terms of K1e, K2e
     k_pre = _finite(_call(mod, "k_pre", p), "F/Delta")
     crit = {}
     # Loading pushes disc 4 down: the signed Delta decreases from 0.  A criterion is reachable if
@@ -86,7 +87,7 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
     out.criterion, out.Delta_b, out.F_b = criterion, Db, k_pre * Db
     for other in reachable:
         if other != criterion:
-            crit[other]["reason"] = f"met later, at Delta = {reachable[other]:.6g} m"
+            crit[other]["reason"] = f"met after the {criterion} criterion"
     # --- energy balance (38)-(41) --------------------------------------------------------
     if f"theta_quad_a__{key}" in mod.FUNCTIONS:
         a = _call(mod, f"theta_quad_a__{key}", p)

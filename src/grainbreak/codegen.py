@@ -13,7 +13,7 @@ import json
 import sys
 
 
-def generate(json_path, py_path, names=None):
+def generate(json_path, py_path, names=None, key=""):
     import sympy as sp
     from sympy.printing.numpy import NumPyPrinter
 
@@ -29,6 +29,7 @@ def generate(json_path, py_path, names=None):
         "import numpy",
         "",
         f"SOURCE_SHA256 = {digest!r}",
+        f"INPUTS_KEY = {key!r}  # grainbreak.artefacts.inputs_key of what produced it",
         "",
     ]
     table = []

@@ -1,0 +1,17 @@
+# grainbreak: executable re-derivation of Liu et al. (2015), CJGE 37(2):276-283.
+# Thin on purpose: configuration, validation, includes and the default target.
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/derivation.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        rules.derive.output,
+        rules.fig5.output,
+    default_target: True

@@ -1,0 +1,64 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: grainbreak configuration (config/config.yaml)
+type: object
+additionalProperties: false
+required: [paper_constants, choices, parameter_sets]
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+properties:
+  paper_constants:
+    type: object
+    additionalProperties: false
+    required: [R, C_N, C_S, M_C, mu_s]
+    properties:
+      R: {$ref: "#/definitions/positive", description: "disc radius, m"}
+      C_N: {$ref: "#/definitions/positive", description: "tensile strength, N"}
+      C_S: {$ref: "#/definitions/positive", description: "brittle shear strength, N"}
+      M_C: {$ref: "#/definitions/positive", description: "moment strength, N*m"}
+      mu_s: {$ref: "#/definitions/nonnegative", description: "sliding friction"}
+  choices:
+    type: object
+    additionalProperties: false
+    required: [mu_m, kL_over_k2s, muL_sigmaL, theta_b_energy, broken_contact_tension]
+    properties:
+      mu_m: {$ref: "#/definitions/nonnegative"}
+      kL_over_k2s: {$ref: "#/definitions/positive"}
+      muL_sigmaL: {$ref: "#/definitions/nonnegative"}
+      theta_b_energy: {enum: [paper_38, all_contacts]}
+      broken_contact_tension: {enum: [spring, none]}
+  parameter_sets:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [k2s]
+      properties:
+        alpha: {$ref: "#/definitions/positive"}
+        beta: {$ref: "#/definitions/positive"}
+        kL_over_k2s: {$ref: "#/definitions/positive"}
+        R: {$ref: "#/definitions/positive"}
+        k1n: {$ref: "#/definitions/positive"}
+        k1s: {$ref: "#/definitions/positive"}
+        k1m: {$ref: "#/definitions/positive"}
+        k2n: {$ref: "#/definitions/positive"}
+        k2s: {$ref: "#/definitions/positive"}
+        k2m: {$ref: "#/definitions/positive"}
+        kL: {$ref: "#/definitions/positive"}
+        mu_s: {$ref: "#/definitions/nonnegative"}
+        mu_m: {$ref: "#/definitions/nonnegative"}
+        muL_sigmaL: {$ref: "#/definitions/nonnegative"}
+        C_N: {$ref: "#/definitions/positive"}
+        C_S: {$ref: "#/definitions/positive"}
+        M_C: {$ref: "#/definitions/positive"}
+  figures:
+    type: object
+    properties:
+      fig5:
+        type: object
+        additionalProperties: false
+        required: [parameter_set]
+        properties:
+          parameter_set: {type: string}
+          delta_max_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
