@@ -118,9 +118,16 @@ def cmd_breakage(args):
     return 0
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr (and exit code 2)."""
+
+    def error(self, message):
+        self.exit(EXIT_BAD_INPUT, f"grainbreak: error: {message} (see grainbreak {self.prog.split()[-1]} --help)\n")
+
+
 def build_parser():
-    ap = argparse.ArgumentParser(prog="grainbreak", description=__doc__.split("\n\n")[0])
-    sub = ap.add_subparsers(dest="command", required=True)
+    ap = OneLineParser(prog="grainbreak", description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
     b = sub.add_parser("breakage", help="breakage point of the closed form (elastic stage + energy balance)")
     b.add_argument("--config", default=None, help="configuration file (default: config/config.yaml)")
     b.add_argument("--parameter-set", default="fig5", help="parameter set of the config (default: fig5)")
@@ -130,7 +137,8 @@ def build_parser():
                         "or alpha, beta, kL_over_k2s; repeatable")
     b.add_argument("--choice", action="append", metavar="NAME=VALUE",
                    help="theta_b_energy=paper_38|all_contacts, broken_contact_tension=spring|none")
-    b.add_argument("--equations", choices=("derived", "printed"), default="derived")
+    b.add_argument("--equations", choices=("derived", "printed"), default="derived",
+                   help="derived (our derivation) or printed (the paper's closed forms)")
     b.add_argument("--json", action="store_true", help="machine-readable output (SI units)")
     b.set_defaults(func=cmd_breakage)
     return ap

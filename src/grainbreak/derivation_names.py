@@ -14,3 +14,7 @@ def contact_stiffness_names():
         else:
             out[c.name] = ("k2n", "k2s")
     return out
+
+
+#: The printed equations the printed closed form (Fig. 5 overlay) is built from.
+PRINTED_USED = ("34", "35", "36", "37", "41", "43")

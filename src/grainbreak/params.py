@@ -124,9 +124,16 @@ def resolve(config: dict, set_name: str | None = None, overrides: dict | None = 
 
 
 def resolve_choices(config: dict, overrides: dict | None = None, where: str = "config") -> dict:
-    ch = dict(config.get("choices", {}))
-    ch.update(overrides or {})
-    return {k: check_choice(k, ch[k], f"{where}: choices") for k in CHOICES}
+    for k in overrides or {}:
+        if k not in CHOICES:
+            raise ParamError(f"--choice: unknown choice {k!r}; known: {', '.join(CHOICES)}")
+    out = {}
+    for k in CHOICES:
+        if overrides and k in overrides:
+            out[k] = check_choice(k, overrides[k], "--choice")
+        else:
+            out[k] = check_choice(k, config.get("choices", {}).get(k), f"{where}: choices")
+    return out
 
 
 def load_config(path) -> dict:

@@ -31,14 +31,29 @@ class ParseError(ValueError):
     """A string that the restricted grammar does not accept."""
 
 
-def parse(text: str, names, *, index_notation: bool = False, where: str = ""):
+def parse(text: str, names, *, index_notation: bool = False, where: str = "", evaluate: bool = True):
     """Parse `text` into a sympy expression (or relational) over the symbols `names`.
 
     names: the allowed symbol names (e.g. the keys of paper/symbols.yaml).
     index_notation: also accept the index-notation vocabulary of paper/README.md.
     where: a label (file, equation id) put in front of error messages.
+    evaluate: False keeps the printed structure (no reordering, no merging of equal factors),
+    with sums and products flattened -- what the correction search of eqcheck edits.
     """
     import sympy as sp
+
+    if evaluate:
+        add, mul, pw = (lambda a, b: a + b), (lambda a, b: a * b), (lambda a, b: a**b)
+        neg = lambda a: -a  # noqa: E731
+    else:
+        def flat(cls, a, b):
+            args = [*(a.args if isinstance(a, cls) else (a,)), *(b.args if isinstance(b, cls) else (b,))]
+            return cls(*args, evaluate=False)
+
+        add = lambda a, b: flat(sp.Add, a, b)  # noqa: E731
+        mul = lambda a, b: flat(sp.Mul, a, b)  # noqa: E731
+        pw = lambda a, b: sp.Pow(a, b, evaluate=False)  # noqa: E731
+        neg = lambda a: sp.Mul(sp.Integer(-1), a, evaluate=False) if not a.is_Number else -a  # noqa: E731
 
     prefix = f"{where}: " if where else ""
     if not isinstance(text, str):
@@ -79,7 +94,7 @@ def parse(text: str, names, *, index_notation: bool = False, where: str = ""):
             fail(node, "unknown symbol")
         if isinstance(node, ast.UnaryOp):
             if isinstance(node.op, ast.USub):
-                return -walk(node.operand)
+                return neg(walk(node.operand))
             if isinstance(node.op, ast.UAdd):
                 return walk(node.operand)
             fail(node, "operator not allowed")
@@ -87,17 +102,21 @@ def parse(text: str, names, *, index_notation: bool = False, where: str = ""):
             left, right = walk(node.left), walk(node.right)
             op = type(node.op)
             if op is ast.Add:
-                return left + right
+                return add(left, right)
             if op is ast.Sub:
-                return left - right
+                return add(left, neg(right))
             if op is ast.Mult:
-                return left * right
+                return mul(left, right)
             if op is ast.Div:
-                return left / right
+                if evaluate:
+                    return left / right
+                if left == 1:
+                    return pw(right, sp.Integer(-1))
+                return mul(left, pw(right, sp.Integer(-1)))
             if op is ast.Pow:
                 if right.is_number and abs(right) > MAX_EXPONENT:
                     fail(node, f"exponent larger than {MAX_EXPONENT}")
-                return left**right
+                return pw(left, right)
             fail(node, "operator not allowed")
         if isinstance(node, ast.Compare):
             if len(node.ops) != 1:
@@ -117,9 +136,11 @@ def parse(text: str, names, *, index_notation: bool = False, where: str = ""):
             if fname in FUNCTIONS:
                 if len(args) != 1:
                     fail(node, f"{fname} takes one argument")
-                return getattr(sp, fname)(args[0])
+                if fname == "sqrt":
+                    return pw(args[0], sp.Rational(1, 2))
+                return getattr(sp, fname)(args[0], evaluate=evaluate)
             if index_notation and fname in INDEX_FUNCTIONS + INDEXED_FIELDS:
-                return sp.Function(fname)(*args)
+                return sp.Function(fname)(*args, evaluate=False)
             fail(node, "function not allowed")
         fail(node, "syntax not allowed")
 

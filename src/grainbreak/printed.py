@@ -11,11 +11,12 @@ from __future__ import annotations
 import sympy as sp
 
 from .derivation import BROKEN_CONTACT_TENSION, THETA_B_ENERGY, Derivation
+from .derivation_names import PRINTED_USED
 from .symbols import S
 from .transcription import load_equations
 
 #: The equations the printed closed form needs (and nothing else: the DAG depends on these files).
-USED = ("34", "35", "36", "37", "41", "43")
+USED = PRINTED_USED
 
 
 def build(paper_dir=None) -> Derivation:

@@ -1,8 +1,17 @@
 # Configuration checks that run when the workflow is parsed, i.e. before any job.
+import os
 import sys
 
 from snakemake.utils import validate
 
+# Jobs import the grainbreak of *this* checkout (src/), whatever else is installed.
+SRC_ROOT = os.path.join(workflow.basedir, "src")
+sys.path.insert(0, SRC_ROOT)
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    p for p in (SRC_ROOT, os.environ.get("PYTHONPATH")) if p
+)
+
+from grainbreak.derivation_names import PRINTED_USED
 from grainbreak.params import ParamError, validate_config
 
 try:
@@ -14,8 +23,6 @@ validate(config, "../schemas/config.schema.yaml")
 
 PAPER = "paper"
 SRC = "src/grainbreak"
-# The equations the printed closed form (Fig. 5 overlay) is built from: grainbreak.printed.USED.
-PRINTED_USED = ["34", "35", "36", "37", "41", "43"]
 
 
 def eq_file(eid):

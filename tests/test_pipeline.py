@@ -1,0 +1,201 @@
+"""End-to-end Snakemake runs in a copy of the repository (tracked + untracked-not-ignored files).
+
+The cold build runs once per module (fixture `built`); the other tests reuse that copy and
+leave it as they found it (up to date).  Snakemake is the one of the venv running the tests;
+the copy's own src/ comes first on PYTHONPATH so the copy is self-contained.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytestmark = pytest.mark.slow
+
+REPO = Path(__file__).resolve().parent.parent
+TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/derivation/derivation.json")
+ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "all"}
+
+
+def repo_files(root: Path) -> list[str]:
+    out = subprocess.run(["git", "-C", str(root), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                         check=True, capture_output=True).stdout
+    return sorted({f.decode() for f in out.split(b"\0") if f})
+
+
+def copy_repo(dest: Path) -> Path:
+    files = repo_files(REPO)
+    assert "Snakefile" in files and "config/config.yaml" in files
+    for rel in files:
+        src = REPO / rel
+        if not src.exists() and not src.is_symlink():  # tracked but deleted in the work tree
+            continue
+        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dest / rel, follow_symlinks=False)
+    assert not (dest / "results").exists(), "results/ must not be tracked"
+    return dest
+
+
+def snakemake(cwd: Path, *args, timeout=1800):
+    env = dict(os.environ)
+    env.pop("GRAINBREAK_CONFIG", None)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "src"), env.get("PYTHONPATH")]))
+    r = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env,
+                       capture_output=True, text=True, timeout=timeout)
+    r.output = r.stdout + r.stderr
+    return r
+
+
+def job_stats(output: str) -> dict[str, int]:
+    """The 'Job stats' table of a Snakemake run: {rule: count}, without the 'total' row."""
+    lines = output.splitlines()
+    try:
+        i = next(n for n, line in enumerate(lines) if line.strip() == "Job stats:")
+    except StopIteration:
+        return {}
+    assert lines[i + 1].split() == ["job", "count"], lines[i + 1]
+    assert set(lines[i + 2].replace(" ", "")) == {"-"}, lines[i + 2]
+    stats = {}
+    for line in lines[i + 3:]:
+        parts = line.split()
+        if len(parts) != 2 or not parts[1].isdigit():
+            break
+        if parts[0] == "total":
+            assert int(parts[1]) == sum(stats.values())
+            break
+        stats[parts[0]] = int(parts[1])
+    return stats
+
+
+def rule_lines(output: str) -> set[str]:
+    """Rules named in 'rule NAME:' / 'localrule NAME:' job headers."""
+    return set(re.findall(r"^\s*(?:local)?rule (\w+):\s*$", output, re.M))
+
+
+def tree_state(root: Path) -> dict[str, tuple[str, int]]:
+    """relative path -> (sha256 of the bytes, mtime_ns) for every file under root."""
+    state = {}
+    for path in sorted(root.rglob("*")):
+        if path.is_file():
+            state[str(path.relative_to(root))] = (hashlib.sha256(path.read_bytes()).hexdigest(),
+                                                  path.stat().st_mtime_ns)
+    return state
+
+
+def touch_later(path: Path, newer_than: Path):
+    """Give `path` an mtime later than its own and than `newer_than`'s, but not in the future
+    (Snakemake compares script and output mtimes; a future mtime would stay 'newer' after a rerun)."""
+    floor = max(path.stat().st_mtime_ns, newer_than.stat().st_mtime_ns)
+    while time.time_ns() <= floor + 1_000_000:
+        time.sleep(0.01)
+    t = time.time_ns()
+    os.utime(path, ns=(t, t))
+    assert path.stat().st_mtime_ns > floor
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    work = copy_repo(tmp_path_factory.mktemp("repo"))
+    r = snakemake(work, "-j2")
+    assert r.returncode == 0, r.output[-5000:]
+    return work, r
+
+
+def test_cold_build(built):
+    work, r = built
+    stats = job_stats(r.output)
+    assert set(stats) == ALL_JOBS, stats
+    for rel in TARGETS:
+        path = work / rel
+        assert path.is_file() and path.stat().st_size > 0, rel
+    assert (work / "results/figures/fig5.pdf").read_bytes().startswith(b"%PDF-")
+    assert (work / "results/figures/fig5.png").read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    der = json.loads((work / "results/derivation/derivation.json").read_text())
+    assert isinstance(der, dict) and der
+
+
+def test_second_run_nothing_to_do(built):
+    work, _ = built
+    r = snakemake(work, "-j2", "-n")
+    assert r.returncode == 0, r.output[-5000:]
+    assert "Nothing to be done" in r.output
+    assert job_stats(r.output) == {} and rule_lines(r.output) == set()
+
+
+def test_touch_fig5_script_reruns_only_fig5(built):
+    work, _ = built
+    before = tree_state(work / "results")
+    touch_later(work / "workflow/scripts/fig5.py", work / "results/figures/fig5.pdf")
+
+    dry = snakemake(work, "-j2", "-n")
+    assert dry.returncode == 0, dry.output[-5000:]
+    stats = job_stats(dry.output)
+    assert stats, dry.output[-3000:]
+    assert set(stats) - {"all"} == {"fig5"}, stats
+    assert stats["fig5"] == 1
+    assert rule_lines(dry.output) - {"all"} == {"fig5"}
+    for rule in ("derive", "fig5_data", "printed_closed_form"):
+        assert rule not in stats and rule not in rule_lines(dry.output)
+    assert tree_state(work / "results") == before, "a dry run changed results/"
+
+    # run it for real: only the figure is redrawn, and the copy is up to date again
+    real = snakemake(work, "-j2")
+    assert real.returncode == 0, real.output[-5000:]
+    assert set(job_stats(real.output)) - {"all"} == {"fig5"}
+    after = tree_state(work / "results")
+    changed = {p for p in after if after[p] != before.get(p)}
+    assert {"figures/fig5.pdf", "figures/fig5.png"} <= changed
+    assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"}, changed
+    again = snakemake(work, "-j2", "-n")
+    assert "Nothing to be done" in again.output, again.output[-3000:]
+
+
+def _bad_R(cfg):
+    cfg["paper_constants"]["R"] = -1
+    return ["paper_constants", "R = -1"]
+
+
+def _unknown_key(cfg):
+    cfg["not_a_config_key"] = {"x": 1}
+    return ["not_a_config_key"]
+
+
+def _bad_choice(cfg):
+    cfg["choices"]["theta_b_energy"] = "bogus"
+    return ["theta_b_energy", "bogus"]
+
+
+@pytest.mark.parametrize("mutate", [_bad_R, _unknown_key, _bad_choice], ids=["R=-1", "unknown-key", "choice-bogus"])
+def test_bad_config_rejected_before_any_job(built, mutate):
+    work, _ = built
+    cfg = yaml.safe_load((work / "config/config.yaml").read_text())
+    needles = mutate(cfg)
+    bad = work / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    script = work / "workflow/scripts/fig5.py"
+    st = script.stat()
+    before = tree_state(work / "results")
+    assert before, "the built copy has results"
+    try:
+        # make a job pending, so that a run that got past the configuration check would run it
+        touch_later(script, work / "results/figures/fig5.pdf")
+        r = snakemake(work, "-j2", "--configfile", "bad.yaml")
+    finally:
+        os.utime(script, ns=(st.st_atime_ns, st.st_mtime_ns))
+        bad.unlink()
+    assert r.returncode != 0, r.output[-3000:]
+    for needle in needles:
+        assert needle in r.output, f"{needle!r} not in output: {r.output[-3000:]}"
+    assert rule_lines(r.output) == set(), "a job was started"
+    assert "Finished job" not in r.output and "jobid:" not in r.output
+    assert tree_state(work / "results") == before, "results/ changed"
