@@ -8,10 +8,12 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/errata.smk"
 
 
 rule all:
     input:
         rules.derive.output,
         rules.fig5.output,
+        rules.errata_report.output,
     default_target: True

@@ -266,12 +266,12 @@ def _ctx_sec3():
     return {"n": (-sp.sin(THC), sp.cos(THC)), "t": (sp.cos(THC), sp.sin(THC))}
 
 
-def _homogeneous_contact(ctx):
+def _homogeneous_contact(ctx, eps_plastic=None, kappa_plastic=None):
     """(8)-(10) from (19)-(22): disc a at x_b + 2R n, homogeneous gradient g and curvature kappa,
-    omega at the centre of b.  Returns (du_en, du_et, dw_e) in eps_ij = g_ij + e_ij3 omega."""
+    omega at the centre of b.  Returns (du_en, du_et, dw_e) in eps_ij = g_ij + e_ij3 omega, with the
+    elastic parts eps - eps_plastic, kappa - kappa_plastic where plastic names are given."""
     R = S("R")
-    c3 = _ctx_sec3()
-    n = c3["n"]
+    n = _ctx_sec3()["n"]
     omega = sp.Symbol("omega", real=True)
     eps = {(i, j): sp.Symbol(f"eps{i}{j}", real=True) for i in (1, 2) for j in (1, 2)}
     kap = {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
@@ -280,23 +280,31 @@ def _homogeneous_contact(ctx):
     ua = tuple(sum(g[i, j] * 2 * R * n[j - 1] for j in (1, 2)) for i in (1, 2))
     wa = omega + sum(kap[i] * 2 * R * n[i - 1] for i in (1, 2))
     du_n, du_s = cl.normal_shear(ua, (0, 0), wa, omega, n, R)
-    return sp.expand(du_n), sp.expand(du_s), sp.expand(cl.relative_rotation(wa, omega))
+    out = [sp.expand(du_n), sp.expand(du_s), sp.expand(cl.relative_rotation(wa, omega))]
+    sub = {}
+    if eps_plastic:
+        sub.update({eps[i, j]: eps[i, j] - sp.Symbol(f"{eps_plastic}{i}{j}", real=True) for (i, j) in eps})
+    if kappa_plastic:
+        sub.update({kap[i]: kap[i] - sp.Symbol(f"{kappa_plastic}{i}", real=True) for i in kap})
+    return [sp.expand(e.xreplace(sub)) for e in out]
 
 
-def _build_8_10(which):
+def _build_8_10(which, eps_plastic="eps_p"):
     def build(ctx):
-        vals = _homogeneous_contact(ctx)
-        return Expected(vals[which], "(19)-(22) for a homogeneous deformation between neighbours 2R apart",
+        vals = _homogeneous_contact(ctx, eps_plastic, "kappa_p")
+        return Expected(vals[which], "(19)-(22) for a homogeneous deformation between neighbours 2R apart, "
+                        "elastic parts eps - eps^p, kappa - kappa^p",
                         assumptions=["homogeneous displacement gradient and curvature over the pair",
                                      "omega taken at the centre of disc b",
-                                     "t = (n_2, -n_1) as in Sec. 3", "plastic parts set to zero"],
-                        mode="index", zero_plastic=True)
+                                     "t = (n_2, -n_1) as in Sec. 3"],
+                        mode="index")
     return build
 
 
 def _build_11_12(which):
     def build(ctx):
-        du_n, du_s, dw = _homogeneous_contact(ctx)
+        du_n = _homogeneous_contact(ctx, "eps_pn", "kappa_p")[0]
+        _, du_s, dw = _homogeneous_contact(ctx, "eps_pt", "kappa_p")
         R, V, N = S("R"), S("V"), S("N")
         kn, kt, kr = S("kn"), S("kt"), S("kr")
         Phi = N / (2 * sp.pi)
@@ -309,10 +317,10 @@ def _build_11_12(which):
         comps = {k: sp.expand(v.subs(sp.Symbol("omega", real=True), 0)) for k, v in comps.items()}
         return Expected(comps, "sigma = d psi / d eps, mu = d psi / d kappa (5)-(6) with "
                         "psi = (1/2V) Int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 and (8)-(10)",
-                        mode="index", zero_plastic=True, assumptions=[
+                        mode="index", assumptions=[
                             "psi as above (the paper does not state it): each contact shared by two particles",
                             "isotropic density Phi = N/(2 pi) (for which the eps-kappa coupling terms vanish)",
-                            "plastic parts set to zero"])
+                            "normal part with eps^pn, tangential part with eps^pt, as (11) writes them"])
     return build
 
 
@@ -472,11 +480,11 @@ REFERENCES = {
     ("46", "kappa1"): _definition("consistent", "definition: rotation difference over a distance (dimensions checked)"),
     ("46", "kappa2"): _definition("consistent", "definition: rotation difference over the distance of the "
                                   "centres of 1 and 4 (2 sqrt(3) R - Delta, i.e. Delta read as the downward push)"),
-    ("47", "du_en_tensor"): _build_8_10(0),
+    ("47", "du_en_tensor"): _build_8_10(0, "eps_pn"),
     ("47", "du_en"): _sec3("2*R*((eps1 - eps1_pn)*sin(theta_c)**2 + (eps2 - eps2_pn)*cos(theta_c)**2)",
                            "(47) first line (= (8)) with n = (-sin theta, cos theta), eps in principal axes",
                            ["principal strain space: eps_12 = eps_21 = 0 (Sec. 3)"]),
-    ("48", "du_et_tensor"): _build_8_10(1),
+    ("48", "du_et_tensor"): _build_8_10(1, "eps_pt"),
     ("48", "du_et"): _sec3("R*(-(eps1 - eps1_pt) + (eps2 - eps2_pt))*sin(2*theta_c) + "
                            "2*R**2*(-(kappa1 - kappa1_p)*sin(theta_c) + (kappa2 - kappa2_p)*cos(theta_c))",
                            "(48) first line (= (9)) with n = (-sin, cos), t = (cos, sin), principal axes",
@@ -763,14 +771,14 @@ def search_correction(expected_comps, item, ctx, eid, printed_expr, mode, budget
         if with_factor is None and d is not None and mode == "equal":
             f = _monomial_factor(pc, ec, ctx)
             if f is not None:
-                with_factor = (f"{desc}, and multiply by {sp.sstr(f)}", sp.Mul(f, cand, evaluate=False))
+                with_factor = (f"{desc}, and multiply by {sp.sstr(f)}", sp.Mul(f, cand))
     if with_factor:
         return with_factor
     try:
         pc, ec, _ = _prepare(ref, item, ctx, eid, printed_expr)
         f = _monomial_factor(pc, ec, ctx) if mode == "equal" else None
         if f is not None:
-            return f"multiply the right-hand side by {sp.sstr(f)}", sp.Mul(f, printed_expr, evaluate=False)
+            return f"multiply the right-hand side by {sp.sstr(f)}", sp.Mul(f, printed_expr)
         if len(ec) == 1:
             (k, want), = ec.items()
             have = sp.sympify(pc[k])
@@ -811,7 +819,8 @@ def check_item(eq, item, ctx) -> Entry:
     builder = REFERENCES.get((eq.id, item.item))
     if builder is not None and getattr(builder, "zero_equation", False):
         printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
-    printed_txt = (f"{sp.sstr(item.lhs)} = " if item.lhs is not None else "") + sp.sstr(printed_expr)
+    raw = item.raw
+    printed_txt = (f"{raw['lhs']} = " if raw.get("lhs") is not None else "") + str(raw.get("rhs", raw.get("expr")))
     printed_tex = (f"{sp.latex(item.lhs)} = " if item.lhs is not None else "") + sp.latex(printed_expr)
     dim_text, dim_problem = _dimension(item, ctx)
     base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex=printed_tex, corrected=None,

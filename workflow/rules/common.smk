@@ -1,4 +1,5 @@
 # Configuration checks that run when the workflow is parsed, i.e. before any job.
+import glob
 import os
 import sys
 

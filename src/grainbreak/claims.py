@@ -1,0 +1,207 @@
+"""Evaluation of the testable statements of Sec. 2.4 and Sec. 4 (paper/claims.yaml).
+
+Every verdict comes from the generated closed-form code (derived and, where the printed formulas
+say something, printed), at the paper's parameter sets and over a sweep of alpha and beta.
+Verdicts: holds, fails, partial (holds only in part of the range, with the range), unverifiable.
+Stress statements are judged on their force counterparts (F_b, F_b - F_after) until the Sec. 3
+stress of (56) is computed (issue on the full solver); the verdict says so.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .closedform import evaluate
+
+ALPHAS = np.round(np.geomspace(1.05, 10.0, 40), 6)
+BETAS = np.round(np.geomspace(0.2, 5.0, 40), 6)
+CHOICES_DEFAULT = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
+
+
+def _p(base, alpha, beta, k2s, kL_ratio):
+    p = dict(base)
+    p.update(k2s=k2s, k2n=beta * k2s, k2m=k2s, k1s=alpha * k2s, k1m=alpha * k2s, k1n=alpha * beta * k2s,
+             kL=kL_ratio * k2s)
+    return p
+
+
+def _at_breakage(mod, p, choices):
+    r = evaluate(mod, p, choices)
+    if r.Delta_b is None:
+        return None
+    D = -r.Delta_b  # signed Delta < 0
+    eps1 = -r.K1e * D / (2 * p["R"])  # (44): u_x(3) / 2R with u_x(3) = -u = -K1e Delta
+    eps2 = r.K2e * D / (2 * p["R"])  # (45): u_y(3) / 2R
+    return {"F_b": r.F_b, "drop": (r.F_b - r.F_after) if r.F_after is not None else None, "Delta_b": r.Delta_b,
+            "eps2_b": eps2, "eps1_b": eps1, "eps2_mag": abs(eps2), "contraction": -(eps1 + eps2) / 2,
+            # the other reading of (44): lateral expansion counted positive (disc 3 on the right)
+            "contraction_alt": -(-eps1 + eps2) / 2, "K1e": r.K1e,
+            "criterion": r.criterion}
+
+
+def _monotone(mod, base, which, key, sign, fixed, k2s, kL_ratio, choices):
+    """Is `key` at breakage increasing (sign=+1) or decreasing (-1) along alpha or beta?"""
+    grid = ALPHAS if which == "alpha" else BETAS
+    vals = []
+    for g in grid:
+        a, b = (g, fixed) if which == "alpha" else (fixed, g)
+        res = _at_breakage(mod, _p(base, a, b, k2s, kL_ratio), choices)
+        vals.append(np.nan if res is None or res[key] is None else res[key])
+    vals = np.array(vals)
+    ok = sign * np.diff(vals) > 0
+    good = [(grid[i], grid[i + 1]) for i in range(len(ok)) if ok[i]]
+    return vals, ok, good, grid
+
+
+def _pairs(mod, base, sets, key):
+    out = {}
+    for name, (a, b, k2s) in sets.items():
+        res = _at_breakage(mod, _p(base, a, b, k2s, base["_kL_ratio"]), base["_choices"])
+        out[name] = None if res is None else res[key]
+    return out
+
+
+def _trend_claim(mods, base, which, key, sign, fixed, k2s, pair_sets, proxy=""):
+    lines, verdicts = [], {}
+    for label, mod in mods.items():
+        pairs = _pairs(mod, base, pair_sets, key)
+        names = list(pairs)
+        v0, v1 = pairs[names[0]], pairs[names[1]]
+        at_paper = (v0 is not None and v1 is not None and sign * (v1 - v0) > 0)
+        vals, ok, good, grid = _monotone(mod, base, which, key, sign, fixed, k2s, base["_kL_ratio"], base["_choices"])
+        if ok.all():
+            verdict = "holds"
+            where = f"for all {which} in [{grid[0]:g}, {grid[-1]:g}]"
+        elif not ok.any():
+            verdict = "fails"
+            where = f"nowhere in {which} = [{grid[0]:g}, {grid[-1]:g}]"
+        else:
+            verdict = "partial"
+            spans = _spans(good)
+            where = f"only for {which} in " + ", ".join(f"[{a:g}, {b:g}]" for a, b in spans)
+        if not at_paper and verdict == "holds":
+            verdict = "partial"
+        verdicts[label] = verdict
+        lines.append(f"{label}: {key} = {_fmt(v0)} ({names[0]}) -> {_fmt(v1)} ({names[1]}): "
+                     f"{'as claimed' if at_paper else 'NOT as claimed'} at the paper's values; "
+                     f"monotone {'increase' if sign > 0 else 'decrease'} {where}")
+    if proxy:
+        lines.append(proxy)
+    return verdicts, lines
+
+
+def _proxy(verdicts, is_proxy):
+    """Stress statements: the force proxy is evidence, not a verdict on the stress."""
+    if not is_proxy:
+        return {"verdict": verdicts}
+    return {"verdict": {k: "unverifiable" for k in verdicts}, "proxy_verdict": verdicts}
+
+
+def _spans(good):
+    spans = []
+    for a, b in good:
+        if spans and abs(spans[-1][1] - a) < 1e-12:
+            spans[-1] = (spans[-1][0], b)
+        else:
+            spans.append((a, b))
+    return spans
+
+
+def _fmt(x):
+    return "—" if x is None else f"{x:.4g}"
+
+
+STRESS_PROXY = ("judged on the force (F_b, F_b - F_after): the stress of (56) needs the Sec. 3 "
+                "homogenization of the full-solver issue; for a fixed cell the stress scales with the force")
+
+
+def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choices, kL_ratio):
+    mods = {"derived": derived_mod, "printed": printed_mod}
+    base = dict(p_fig67_base)
+    base["_kL_ratio"] = kL_ratio
+    base["_choices"] = choices
+    clean = {k: v for k, v in base.items() if not k.startswith("_")}
+    k2s67 = 5.25e4
+    alpha_sets = {"alpha=1.5": (1.5, 2.0, k2s67), "alpha=3": (3.0, 2.0, k2s67)}
+    beta_sets = {"beta=0.6": (3.0, 0.6, k2s67), "beta=2": (3.0, 2.0, k2s67)}
+    out = []
+    for c in claims:
+        t = c["test"]
+        ent = {"id": c["id"], "section": c["section"], "printed": c["printed"], "reading": c["reading"]}
+        if t == "no_rotation":
+            f, args = derived_mod.FUNCTIONS["torque_3"]
+            lines = []
+            for name, (a, b, k2s) in {"fig5": (3.0, 2.0, 5.25e5), **alpha_sets, **beta_sets}.items():
+                p = _p(clean, a, b, k2s, kL_ratio)
+                r = evaluate(derived_mod, p, choices)
+                tau = float(f(*[p[x] for x in args])) * p["R"] * -r.Delta_b  # torque on disc 3 at breakage
+                lines.append(f"{name}: unbalanced moment on disc 3 at breakage = {tau:.3g} N*m "
+                             f"= {tau / (p['R'] * p['C_S']):.3g} R C_S (discs 1 and 4: exactly 0 by symmetry)")
+            ent.update(verdict={"derived": "fails"}, evidence=lines + [
+                "the symmetry fixes only the discs on the axis (1 and 4); discs 2 and 3 carry unequal shear "
+                "forces from 4 and from 1, whose moments about their centres do not cancel, so with "
+                "boundary condition 3 (all but 5, 6 free to rotate) they would rotate; omega = 0 is an "
+                "extra constraint (the full solver's rotations: free|locked option quantifies it)"])
+        elif t == "tension_2_3":
+            lines, verdicts = [], {}
+            for label, mod in mods.items():
+                signs = []
+                for b in BETAS:
+                    r = evaluate(mod, _p(clean, 3.0, b, k2s67, kL_ratio), choices)
+                    signs.append(r.K1e < 0)  # u = K1e Delta > 0 for Delta < 0: 2 and 3 separate
+                signs = np.array(signs)
+                if signs.all():
+                    verdicts[label] = "holds"
+                    lines.append(f"{label}: tensile for all beta in [{BETAS[0]:g}, {BETAS[-1]:g}] (alpha = 3)")
+                else:
+                    first = BETAS[np.argmax(signs)] if signs.any() else None
+                    verdicts[label] = "partial" if signs.any() else "fails"
+                    lines.append(f"{label}: tensile only for beta >= {first:g} on the grid (alpha = 3); "
+                                 f"compressive below, e.g. Fig. 7's beta = 0.6, where the tension criterion "
+                                 f"cannot be met")
+            lines.append("derived sign: K1e < 0 <=> 3 k1n k2n - k1n k2s - k1s k2n - k1s k2s > 0, which with the "
+                         "Sec. 4 ratios is alpha (3 beta + 1)(beta - 1) > 0, i.e. beta > 1 for every alpha")
+            ent.update(verdict=verdicts, evidence=lines)
+        elif t == "compression_4_3":
+            f, args = derived_mod.FUNCTIONS["rn_43"]
+            ok = []
+            for a in ALPHAS:
+                for b in BETAS[::4]:
+                    p = _p(clean, a, b, k2s67, kL_ratio)
+                    ok.append(float(f(*[p[x] for x in args])) > 0)  # du_n = rn Delta < 0 for Delta < 0
+            ent.update(verdict={"derived": "holds" if all(ok) else ("partial" if any(ok) else "fails")},
+                       evidence=[f"4-3 normal displacement per unit Delta positive (compression under Delta < 0) in "
+                                 f"{sum(ok)} of {len(ok)} (alpha, beta) grid points; the shear forces of 4-3 and "
+                                 "4-2 are equal and opposite by the mirror symmetry (tested)"])
+        elif t == "fig5_drop":
+            lines, verdicts = [], {}
+            for label, mod in mods.items():
+                r = evaluate(mod, p_fig5, choices)
+                verdicts[label] = "holds" if r.F_after is not None and r.F_after < r.F_b else "fails"
+                lines.append(f"{label}: F rises linearly to F_b = {r.F_b:.4g} N and drops to {_fmt(r.F_after)} N "
+                             f"({100 * (1 - r.F_after / r.F_b):.1f} % drop)")
+            ent.update(verdict=verdicts, evidence=lines)
+        elif t in ("alpha_peak", "alpha_drop", "alpha_strain", "alpha_contraction"):
+            key = {"alpha_peak": "F_b", "alpha_drop": "drop", "alpha_strain": "eps2_mag",
+                   "alpha_contraction": "contraction"}[t]
+            proxy = STRESS_PROXY if t in ("alpha_peak", "alpha_drop") else (
+                "strain at breakage |eps2| = K2e Delta_b / 2R ((45)); K2e barely changes, so it follows Delta_b"
+                if t == "alpha_strain" else "contraction = -(eps1 + eps2)/2 at breakage, strains of (44)-(45)")
+            v, lines = _trend_claim(mods, {**base}, "alpha", key, +1, 2.0, k2s67, alpha_sets, proxy)
+            if t == "alpha_contraction":
+                v2, l2 = _trend_claim(mods, {**base}, "alpha", "contraction_alt", +1, 2.0, k2s67, alpha_sets)
+                lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
+            ent.update(**_proxy(v, t in ("alpha_peak", "alpha_drop")), evidence=lines)
+        elif t in ("beta_peak", "beta_drop", "beta_contraction"):
+            key = {"beta_peak": "F_b", "beta_drop": "drop", "beta_contraction": "contraction"}[t]
+            sign = -1 if t == "beta_contraction" else +1
+            proxy = STRESS_PROXY if t != "beta_contraction" else "contraction = -(eps1 + eps2)/2 at breakage"
+            v, lines = _trend_claim(mods, {**base}, "beta", key, sign, 3.0, k2s67, beta_sets, proxy)
+            if t == "beta_contraction":
+                v2, l2 = _trend_claim(mods, {**base}, "beta", "contraction_alt", sign, 3.0, k2s67, beta_sets)
+                lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
+            ent.update(**_proxy(v, t != "beta_contraction"), evidence=lines)
+        else:
+            ent.update(verdict={"derived": "unverifiable"}, evidence=[f"no evaluation named {t!r}"])
+        out.append(ent)
+    return out

@@ -1,0 +1,187 @@
+"""The errata report: results/errata/errata.{json,md,html}.
+
+HTML is self-contained: equations are rendered to MathML (latex2mathml, at build time), which
+browsers display natively -- no script, no CDN, no network.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+
+from .eqcheck import STATUSES
+
+ERRATA = ("typo", "inconsistent", "missing", "duplicate", "unit", "ambiguous")
+
+
+def _num(x, fmt="{:.4g}"):
+    return "—" if x is None else fmt.format(x)
+
+
+def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict) -> dict:
+    entries = checks["entries"] + impact["extra_entries"]
+    by_id = {}
+    for e in entries:
+        by_id.setdefault(e["id"], []).append(e)
+    counts = {s: sum(1 for e in entries if e["status"] == s) for s in STATUSES}
+    eq_ids = sorted({e["id"] for e in entries if e["id"].isdigit()}, key=int)
+    errata = [e for e in entries if e["status"] in ERRATA]
+    figure_changing = [{"id": e["id"], "item": e["item"], "status": e["status"], "figures": e.get("changes_figure")}
+                       for e in errata if e.get("changes_figure")]
+    doubts = [{"id": eid, "notes": notes} for eid, notes in checks["transcription_notes"].items() if notes]
+    derived, printed = fig5["sets"]["derived"]["result"], fig5["sets"]["printed"]["result"]
+    headline = {q: {"derived": derived[q], "printed": printed[q],
+                    "printed_vs_derived_percent": None if not derived[q] or printed[q] is None
+                    else 100 * (printed[q] - derived[q]) / derived[q]}
+                for q in ("K1e", "K2e", "Delta_b", "F_b", "F_after", "theta_b")}
+    headline["criterion"] = {"derived": derived["criterion"], "printed": printed["criterion"]}
+    return {
+        "paper": "Liu, Liu, Chen & Fu (2015), CJGE 37(2):276-283, doi:10.11779/CJGE201502010",
+        "summary": {"entries": len(entries), "counts": counts, "equations_covered": len(eq_ids),
+                    "equations_missing": [str(i) for i in range(1, 58) if str(i) not in eq_ids],
+                    "errata": len(errata), "figure_changing": figure_changing,
+                    "claims": {c["id"]: c["verdict"] for c in claims}},
+        "fig5": headline,
+        "choices": fig5["choices"],
+        "entries": entries,
+        "claims": claims,
+        "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
+        "transcription_doubts": doubts,
+        "equations_latex": equations_latex,
+    }
+
+
+# --------------------------------------------------------------------------- markdown
+def _impact_text(e):
+    imp = e.get("impact")
+    if not imp:
+        return ""
+    if imp.get("percent") and "fig5" in imp["percent"] and isinstance(imp["percent"]["fig5"], dict) \
+            and "Delta_b" in imp["percent"]["fig5"]:
+        f5 = imp["percent"]["fig5"]
+        return (f"Fig. 5 set: Δ_b {_num(f5['Delta_b'], '{:+.2f}')} %, F_b {_num(f5['F_b'], '{:+.2f}')} %, "
+                f"F_after {_num(f5['F_after'], '{:+.2f}')} %, θ_b {_num(f5['theta_b'], '{:+.2f}')} %; "
+                f"largest over the paper's sets {_num(imp.get('largest_percent'), '{:+.2f}')} %")
+    if imp.get("cap_check"):
+        return "; ".join(f"{k}: moment/cap = {v['moment_over_cap']:.3g}" for k, v in imp["cap_check"].items()) + \
+            " — " + imp.get("note", "")
+    if imp.get("thresholds"):
+        t = imp["thresholds"]
+        return ("cap binds before breakage only below μ^Lσ^L = " +
+                ", ".join(f"{k}: {v['muL_sigmaL_threshold_N_per_m']:.3g} N/m" for k, v in t.items()))
+    if isinstance(imp.get("percent"), dict):
+        return f"largest change {_num(imp.get('largest_percent'), '{:+.2f}')} % ({imp['scope']})"
+    return imp.get("note", "")
+
+
+def _md_escape(s):
+    return str(s).replace("|", "\\|").replace("\n", " ")
+
+
+def to_markdown(rep: dict) -> str:
+    s = rep["summary"]
+    L = [f"# Errata report: {rep['paper']}", "",
+         "Built by the grainbreak pipeline from the transcription in `paper/`, the derivation and the figure data. "
+         "Statuses: " + ", ".join(STATUSES) + ".", "", "## Summary", "",
+         "| status | entries |", "|---|---|"]
+    L += [f"| {k} | {v} |" for k, v in s["counts"].items()]
+    L += ["", f"{s['entries']} entries; equations (1)-(57) covered: {s['equations_covered']} of 57"
+          + (f" (missing: {', '.join(s['equations_missing'])})" if s["equations_missing"] else "") + ".", "",
+          "### Errata that change a figure", ""]
+    if s["figure_changing"]:
+        L += [f"- ({e['id']}) {e['item']}: {e['status']} → {', '.join(e['figures'])}" for e in s["figure_changing"]]
+    else:
+        L.append("- none")
+    f5 = rep["fig5"]
+    L += ["", "### Fig. 5 (α = 3, β = 2, k2s = 5.25e5 N/m)", "",
+          "| quantity | derived | printed formulas | printed vs derived |", "|---|---|---|---|"]
+    for q in ("K1e", "K2e", "Delta_b", "F_b", "F_after", "theta_b"):
+        r = f5[q]
+        L.append(f"| {q} | {_num(r['derived'], '{:.6g}')} | {_num(r['printed'], '{:.6g}')} | "
+                 f"{_num(r['printed_vs_derived_percent'], '{:+.2f} %')} |")
+    L.append(f"| governing criterion | {f5['criterion']['derived']} | {f5['criterion']['printed']} | |")
+    L += ["", f"Choices in force: `{json.dumps(rep['choices'], sort_keys=True)}`", "",
+          "## Errata", "", "| id | item | status | printed | corrected | impact |", "|---|---|---|---|---|---|"]
+    for e in rep["entries"]:
+        if e["status"] in ERRATA:
+            L.append(f"| ({e['id']}) | {e['item']} | **{e['status']}** | `{_md_escape(e['printed'])[:160]}` | "
+                     f"{'`' + _md_escape(e['corrected'])[:160] + '`' if e['corrected'] else ''} | "
+                     f"{_md_escape(_impact_text(e))} |")
+    L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
+    for c in rep["claims"]:
+        v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
+        if c.get("proxy_verdict"):
+            v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
+        L.append(f"| {c['id']} | {_md_escape(c['reading'])} | {v} | {_md_escape(' / '.join(c['evidence']))} |")
+    L += ["", "## Every entry", "", "| id | item | status | evidence |", "|---|---|---|---|"]
+    for e in rep["entries"]:
+        L.append(f"| ({e['id']}) | {e['item']} | {e['status']} | {_md_escape(e['evidence'])} |")
+    L += ["", "## Transcription doubts (machine transcription, not the paper's errors)", ""]
+    L += [f"- ({d['id']}): " + "; ".join(d["notes"]) for d in rep["transcription_doubts"]] or ["- none"]
+    L.append("")
+    return "\n".join(L)
+
+
+# ------------------------------------------------------------------------------- html
+def _mathml(tex: str) -> str:
+    if not tex:
+        return ""
+    try:
+        from latex2mathml.converter import convert
+
+        clean = (tex.replace("\\left.", "").replace("\\right\\}", "").replace("\\right.", "")
+                 .replace("&=", "=").replace("&", "").replace("\\quad", " "))
+        return convert(clean.strip().rstrip(",").rstrip("."))
+    except Exception:  # noqa: BLE001  (an unsupported construct: show the source)
+        return f"<code>{html.escape(tex)}</code>"
+
+
+CSS = """
+body{font-family:system-ui,sans-serif;max-width:75em;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0;width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
+vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;word-break:break-all}
+.typo,.inconsistent,.unit,.missing,.duplicate{background:#fde2e2}.ambiguous{background:#fff4d6}
+.consistent{background:#e6f4e6}.unverifiable{background:#eee}math{font-size:1.05em}
+"""
+
+
+def to_html(rep: dict) -> str:
+    s = rep["summary"]
+    esc = html.escape
+    H = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+         f"<title>Errata: {esc(rep['paper'])}</title><style>{CSS}</style></head><body>",
+         f"<h1>Errata report</h1><p>{esc(rep['paper'])}. Built by the grainbreak pipeline; equations rendered "
+         "as MathML (no network needed).</p><h2>Summary</h2><table><tr><th>status</th><th>entries</th></tr>"]
+    H += [f"<tr class='{k}'><td>{k}</td><td>{v}</td></tr>" for k, v in s["counts"].items()]
+    H.append(f"</table><p>{s['entries']} entries; equations covered: {s['equations_covered']} of 57.</p>")
+    H.append("<h3>Errata that change a figure</h3><ul>")
+    H += [f"<li>({esc(e['id'])}) {esc(e['item'])}: {e['status']} → {esc(', '.join(e['figures']))}</li>"
+          for e in s["figure_changing"]] or ["<li>none</li>"]
+    H.append("</ul><h3>Fig. 5: derived vs printed formulas</h3><table><tr><th>quantity</th><th>derived</th>"
+             "<th>printed</th><th>printed vs derived</th></tr>")
+    for q in ("K1e", "K2e", "Delta_b", "F_b", "F_after", "theta_b"):
+        r = rep["fig5"][q]
+        H.append(f"<tr><td>{q}</td><td>{_num(r['derived'], '{:.6g}')}</td><td>{_num(r['printed'], '{:.6g}')}</td>"
+                 f"<td>{_num(r['printed_vs_derived_percent'], '{:+.2f} %')}</td></tr>")
+    H.append("</table><h2>Entries</h2><table><tr><th>eq.</th><th>item</th><th>status</th><th>as printed</th>"
+             "<th>corrected</th><th>evidence</th><th>impact</th></tr>")
+    for e in rep["entries"]:
+        printed = _mathml(e.get("printed_latex")) if e.get("printed_latex") else f"<code>{esc(e['printed'])}</code>"
+        corr = _mathml(e["corrected_latex"]) if e.get("corrected_latex") else (
+            f"<code>{esc(e['corrected'])}</code>" if e.get("corrected") else "")
+        H.append(f"<tr class='{e['status']}'><td>({esc(e['id'])})</td><td>{esc(e['item'])}</td><td>{e['status']}</td>"
+                 f"<td>{printed}</td><td>{corr}</td><td>{esc(e['evidence'])}</td><td>{esc(_impact_text(e))}</td></tr>")
+    H.append("</table><h2>Equations as printed</h2><table><tr><th>eq.</th><th>rendered</th></tr>")
+    for eid, tex in sorted(rep["equations_latex"].items(), key=lambda kv: int(kv[0])):
+        H.append(f"<tr><td>({eid})</td><td>{_mathml(tex)}</td></tr>")
+    H.append("</table><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    for c in rep["claims"]:
+        v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
+        if c.get("proxy_verdict"):
+            v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
+        H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
+                 f"<td>{esc(v)}</td><td>{'<br>'.join(esc(x) for x in c['evidence'])}</td></tr>")
+    H.append("</table><h2>Transcription doubts</h2><ul>")
+    H += [f"<li>({esc(d['id'])}): {esc('; '.join(d['notes']))}</li>" for d in rep["transcription_doubts"]] or ["<li>none</li>"]
+    H.append("</ul></body></html>")
+    return "\n".join(H)

@@ -1,0 +1,65 @@
+rule check_equations:
+    """Every printed equation item checked against the derivation: exact, numeric, dimensions."""
+    input:
+        equations=sorted(glob.glob(f"{PAPER}/equations/eq*.yaml")),
+        symbols=f"{PAPER}/symbols.yaml",
+        derivation=rules.derive.output.json,
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=["eqcheck", "audit", "units", "transcription", "parsing", "contact"],
+        ),
+    output:
+        "results/errata/checks.json",
+    log:
+        "results/logs/check_equations.log",
+    script:
+        "../scripts/check_equations.py"
+
+
+rule check_claims:
+    """The testable statements of Sec. 2.4 and Sec. 4, evaluated with both equation sets."""
+    input:
+        claims=f"{PAPER}/claims.yaml",
+        derived=rules.derive.output.code,
+        printed=rules.printed_closed_form.output.code,
+        code=expand(f"{SRC}/{{m}}.py", m=["claims", "closedform", "params"]),
+    output:
+        "results/errata/claims.json",
+    log:
+        "results/logs/check_claims.log",
+    script:
+        "../scripts/check_claims.py"
+
+
+rule errata_impact:
+    """Sec. 4 parameter audit and the per-cent impact of every erratum at the paper's sets."""
+    input:
+        checks="results/errata/checks.json",
+        parameters=f"{PAPER}/parameters.yaml",
+        derived=rules.derive.output.code,
+        printed=rules.printed_closed_form.output.code,
+        code=expand(f"{SRC}/{{m}}.py", m=["audit", "closedform", "params"]),
+    output:
+        "results/errata/impact.json",
+    log:
+        "results/logs/errata_impact.log",
+    script:
+        "../scripts/errata_impact.py"
+
+
+rule errata_report:
+    """The errata report in three forms."""
+    input:
+        checks="results/errata/checks.json",
+        claims="results/errata/claims.json",
+        impact="results/errata/impact.json",
+        fig5="results/data/fig5.json",
+        code=f"{SRC}/report.py",
+    output:
+        json="results/errata/errata.json",
+        md="results/errata/errata.md",
+        html="results/errata/errata.html",
+    log:
+        "results/logs/errata_report.log",
+    script:
+        "../scripts/errata_report.py"

@@ -1,0 +1,28 @@
+"""Rule errata_impact: Sec. 4 parameter entries, and the impact of every erratum in per cent."""
+import json
+import os
+
+from grainbreak import audit, codegen, params, transcription
+from grainbreak.eqcheck import Entry
+
+cfg = snakemake.config
+checks = json.load(open(snakemake.input.checks))
+entries = [Entry(**e) for e in checks["entries"]]
+paper_dir = os.path.dirname(os.path.abspath(snakemake.input.parameters))
+extra = audit.parameter_entries(transcription.load_parameters(paper_dir), cfg)
+summary = audit.impacts(
+    entries + extra,
+    codegen.load_module(snakemake.input.derived, "derived_cf"),
+    codegen.load_module(snakemake.input.printed, "printed_cf"),
+    cfg,
+    params.resolve_choices(cfg),
+)
+out = {
+    "impact": {f"{e.id}/{e.item}": e.impact for e in entries if e.impact},
+    "changes_figure": {f"{e.id}/{e.item}": e.changes_figure for e in entries if e.changes_figure},
+    "extra_entries": [e.to_dict() for e in extra],
+    "summary": summary,
+}
+with open(snakemake.output[0], "w") as fh:
+    json.dump(out, fh, indent=1, sort_keys=True)
+    fh.write("\n")

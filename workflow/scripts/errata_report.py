@@ -1,0 +1,20 @@
+"""Rule errata_report: results/errata/errata.{json,md,html}."""
+import json
+
+from grainbreak import report
+
+checks = json.load(open(snakemake.input.checks))
+impact = json.load(open(snakemake.input.impact))
+for e in checks["entries"]:
+    key = f"{e['id']}/{e['item']}"
+    e["impact"] = impact["impact"].get(key)
+    e["changes_figure"] = impact["changes_figure"].get(key, [])
+rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json.load(open(snakemake.input.fig5)),
+                   checks["equations_latex"])
+with open(snakemake.output.json, "w") as fh:
+    json.dump(rep, fh, indent=1, sort_keys=True)
+    fh.write("\n")
+with open(snakemake.output.md, "w") as fh:
+    fh.write(report.to_markdown(rep))
+with open(snakemake.output.html, "w") as fh:
+    fh.write(report.to_html(rep))
