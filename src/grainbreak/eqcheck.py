@@ -200,6 +200,7 @@ class Context:
             if u is not None:
                 self.units[f] = units.parse_unit(u)
         self.rng = np.random.default_rng(20150210)
+        self.latex_names = {S(k): str(v.get("latex", k)) for k, v in symbols.items()}
 
     def printed(self, eid, item, side="rhs"):
         it = self.eqs[eid].items[item]
@@ -821,7 +822,10 @@ def check_item(eq, item, ctx) -> Entry:
         printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
     raw = item.raw
     printed_txt = (f"{raw['lhs']} = " if raw.get("lhs") is not None else "") + str(raw.get("rhs", raw.get("expr")))
-    printed_tex = (f"{sp.latex(item.lhs)} = " if item.lhs is not None else "") + sp.latex(printed_expr)
+    names = ctx.latex_names
+    shown = item.rhs if item.rhs is not None else item.expr
+    printed_tex = (f"{sp.latex(item.lhs, symbol_names=names)} = " if item.lhs is not None else "") + \
+        sp.latex(shown, symbol_names=names)
     dim_text, dim_problem = _dimension(item, ctx)
     base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex=printed_tex, corrected=None,
                 corrected_latex=None, dimension=dim_text, max_rel_diff=None, assumptions=[],
@@ -872,7 +876,8 @@ def check_item(eq, item, ctx) -> Entry:
             d2 = _num_diff(pc2, ec2, ctx, cmp_mode if mode != "index-zero" else "index-zero")
             ex2 = _exact_equal(pc2, ec2, cmp_mode if mode != "index-zero" else "index-zero")
             entry.corrected = (f"{sp.sstr(item.lhs)} = " if item.lhs is not None else "") + sp.sstr(corrected)
-            entry.corrected_latex = (f"{sp.latex(item.lhs)} = " if item.lhs is not None else "") + sp.latex(corrected)
+            entry.corrected_latex = (f"{sp.latex(item.lhs, symbol_names=ctx.latex_names)} = " if item.lhs is not None
+                                     else "") + sp.latex(corrected, symbol_names=ctx.latex_names)
             entry.evidence += (f"; smallest correction: {desc}; the corrected form agrees "
                                f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
                                + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))

@@ -138,7 +138,8 @@ def _mathml(tex: str) -> str:
 
 CSS = """
 body{font-family:system-ui,sans-serif;max-width:75em;margin:2em auto;padding:0 1em;color:#222}
-table{border-collapse:collapse;margin:1em 0;width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
+table{border-collapse:collapse;margin:1em 0;width:100%;table-layout:fixed}
+td{overflow-wrap:anywhere}td math{display:block;overflow-x:auto;max-width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
 vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;word-break:break-all}
 .typo,.inconsistent,.unit,.missing,.duplicate{background:#fde2e2}.ambiguous{background:#fff4d6}
 .consistent{background:#e6f4e6}.unverifiable{background:#eee}math{font-size:1.05em}
@@ -163,7 +164,9 @@ def to_html(rep: dict) -> str:
         r = rep["fig5"][q]
         H.append(f"<tr><td>{q}</td><td>{_num(r['derived'], '{:.6g}')}</td><td>{_num(r['printed'], '{:.6g}')}</td>"
                  f"<td>{_num(r['printed_vs_derived_percent'], '{:+.2f} %')}</td></tr>")
-    H.append("</table><h2>Entries</h2><table><tr><th>eq.</th><th>item</th><th>status</th><th>as printed</th>"
+    H.append("</table><h2>Entries</h2><table class='entries'><colgroup><col style='width:4em'>"
+             "<col style='width:8em'><col style='width:7em'><col style='width:28%'><col style='width:18%'>"
+             "<col style='width:26%'><col style='width:14%'></colgroup><tr><th>eq.</th><th>item</th><th>status</th><th>as printed</th>"
              "<th>corrected</th><th>evidence</th><th>impact</th></tr>")
     for e in rep["entries"]:
         printed = _mathml(e.get("printed_latex")) if e.get("printed_latex") else f"<code>{esc(e['printed'])}</code>"
