@@ -23,8 +23,10 @@ import yaml
 pytestmark = pytest.mark.slow
 
 REPO = Path(__file__).resolve().parent.parent
-TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/derivation/derivation.json")
-ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "all"}
+TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/derivation/derivation.json",
+           "results/errata/errata.json", "results/errata/errata.md", "results/errata/errata.html")
+ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
+ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS
 
 
 def repo_files(root: Path) -> list[str]:
@@ -158,6 +160,37 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"}, changed
     again = snakemake(work, "-j2", "-n")
     assert "Nothing to be done" in again.output, again.output[-3000:]
+
+
+@pytest.mark.parametrize("eq, expected", [
+    ("12", ERRATA_JOBS),  # not used by any figure: only the check and the report
+    ("35", ERRATA_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),  # Fig. 5 overlays it
+])
+def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
+    work, _ = built
+    path = work / f"paper/equations/eq{int(eq):02d}.yaml"
+    original = path.read_text()
+    try:
+        path.write_text(original + "# an edit of the transcription\n")
+        dry = snakemake(work, "-j2", "-n")
+        assert dry.returncode == 0, dry.output[-3000:]
+        assert set(job_stats(dry.output)) - {"all"} == expected, job_stats(dry.output)
+    finally:
+        path.write_text(original)
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output
+
+
+def test_errata_report_is_complete(built):
+    work, _ = built
+    rep = json.loads((work / "results/errata/errata.json").read_text())
+    ids = {e["id"] for e in rep["entries"]}
+    assert {str(i) for i in range(1, 58)} <= ids and "params" in ids
+    for e in rep["entries"]:
+        assert {"id", "item", "status", "printed", "corrected", "evidence", "impact"} <= set(e)
+    assert sum(rep["summary"]["counts"].values()) == len(rep["entries"])
+    html = (work / "results/errata/errata.html").read_text()
+    assert "<math" in html and "http://" not in html.replace("http://www.w3.org/1998/Math/MathML", "")
+    assert "https://" not in html and "<script" not in html
 
 
 def _bad_R(cfg):

@@ -7,7 +7,8 @@ from its event points: the origin, the breakage point, the drop to F_after.
 from __future__ import annotations
 
 NOT_AVAILABLE = ("The test data and DEM curves of the original Fig. 5 are not available "
-                 "(the source text has no figure images); only the model is drawn.")
+                 "(the source text has no figure images); only the model is drawn. The closed form ends at "
+                 "breakage: the rise, and the drop to the force just after breakage (43).")
 
 
 def curve_points(res, d_max=None):
