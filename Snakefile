@@ -12,8 +12,8 @@ include: "workflow/rules/errata.smk"
 
 
 rule all:
+    default_target: True
     input:
         rules.derive.output,
         rules.fig5.output,
         rules.errata_report.output,
-    default_target: True

@@ -191,6 +191,7 @@ def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choi
             if t == "alpha_contraction":
                 v2, l2 = _trend_claim(mods, {**base}, "alpha", "contraction_alt", +1, 2.0, k2s67, alpha_sets)
                 lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
+                ent["verdict_other_reading_of_44"] = v2
             ent.update(**_proxy(v, t in ("alpha_peak", "alpha_drop")), evidence=lines)
         elif t in ("beta_peak", "beta_drop", "beta_contraction"):
             key = {"beta_peak": "F_b", "beta_drop": "drop", "beta_contraction": "contraction"}[t]
@@ -200,6 +201,7 @@ def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choi
             if t == "beta_contraction":
                 v2, l2 = _trend_claim(mods, {**base}, "beta", "contraction_alt", sign, 3.0, k2s67, beta_sets)
                 lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
+                ent["verdict_other_reading_of_44"] = v2
             ent.update(**_proxy(v, t != "beta_contraction"), evidence=lines)
         else:
             ent.update(verdict={"derived": "unverifiable"}, evidence=[f"no evaluation named {t!r}"])

@@ -112,6 +112,9 @@ def to_markdown(rep: dict) -> str:
         v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
         if c.get("proxy_verdict"):
             v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
+        if c.get("verdict_other_reading_of_44"):
+            v += " (other sign reading of (44): " + ", ".join(
+                f"{k}: {x}" for k, x in c["verdict_other_reading_of_44"].items()) + ")"
         L.append(f"| {c['id']} | {_md_escape(c['reading'])} | {v} | {_md_escape(' / '.join(c['evidence']))} |")
     L += ["", "## Every entry", "", "| id | item | status | evidence |", "|---|---|---|---|"]
     for e in rep["entries"]:
@@ -139,7 +142,7 @@ def _mathml(tex: str) -> str:
 CSS = """
 body{font-family:system-ui,sans-serif;max-width:75em;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;width:100%;table-layout:fixed}
-td{overflow-wrap:anywhere}td math{display:block;overflow-x:auto;max-width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
+td{overflow-wrap:anywhere}td math{display:block;overflow-x:auto;overflow-y:hidden;max-width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
 vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;word-break:break-all}
 .typo,.inconsistent,.unit,.missing,.duplicate{background:#fde2e2}.ambiguous{background:#fff4d6}
 .consistent{background:#e6f4e6}.unverifiable{background:#eee}math{font-size:1.05em}
@@ -182,6 +185,9 @@ def to_html(rep: dict) -> str:
         v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
         if c.get("proxy_verdict"):
             v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
+        if c.get("verdict_other_reading_of_44"):
+            v += " (other sign reading of (44): " + ", ".join(
+                f"{k}: {x}" for k, x in c["verdict_other_reading_of_44"].items()) + ")"
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
                  f"<td>{esc(v)}</td><td>{'<br>'.join(esc(x) for x in c['evidence'])}</td></tr>")
     H.append("</table><h2>Transcription doubts</h2><ul>")

@@ -5,12 +5,9 @@ import sys
 
 from snakemake.utils import validate
 
-# Jobs import the grainbreak of *this* checkout (src/), whatever else is installed.
-SRC_ROOT = os.path.join(workflow.basedir, "src")
-sys.path.insert(0, SRC_ROOT)
-os.environ["PYTHONPATH"] = os.pathsep.join(
-    p for p in (SRC_ROOT, os.environ.get("PYTHONPATH")) if p
-)
+# The workflow and its scripts import the grainbreak of *this* checkout (src/), whatever else is
+# installed (each script puts ../../src first on sys.path, see workflow/scripts/).
+sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
 from grainbreak.derivation_names import PRINTED_USED
 from grainbreak.params import ParamError, validate_config

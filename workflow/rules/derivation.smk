@@ -3,7 +3,15 @@ rule derive:
     input:
         code=expand(
             f"{SRC}/{{m}}.py",
-            m=["geometry", "contact", "derivation", "codegen", "symbols", "parsing", "artefacts"],
+            m=[
+                "geometry",
+                "contact",
+                "derivation",
+                "codegen",
+                "symbols",
+                "parsing",
+                "artefacts",
+            ],
         ),
     output:
         json="results/derivation/derivation.json",
@@ -11,6 +19,8 @@ rule derive:
         code="results/derivation/closed_form.py",
     log:
         "results/logs/derive.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/derive.py"
 
@@ -38,5 +48,7 @@ rule printed_closed_form:
         code="results/paper/printed_closed_form.py",
     log:
         "results/logs/printed_closed_form.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/printed.py"

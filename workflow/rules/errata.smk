@@ -12,6 +12,8 @@ rule check_equations:
         "results/errata/checks.json",
     log:
         "results/logs/check_equations.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/check_equations.py"
 
@@ -27,6 +29,8 @@ rule check_claims:
         "results/errata/claims.json",
     log:
         "results/logs/check_claims.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/check_claims.py"
 
@@ -43,6 +47,8 @@ rule errata_impact:
         "results/errata/impact.json",
     log:
         "results/logs/errata_impact.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/errata_impact.py"
 
@@ -61,5 +67,7 @@ rule errata_report:
         html="results/errata/errata.html",
     log:
         "results/logs/errata_report.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/errata_report.py"

@@ -6,10 +6,12 @@ rule fig5_data:
         code=expand(f"{SRC}/{{m}}.py", m=["closedform", "figures", "params"]),
     output:
         "results/data/fig5.json",
-    params:
-        fig5=lambda wildcards: config["figures"]["fig5"],
     log:
         "results/logs/fig5_data.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    params:
+        fig5=lambda wildcards: config["figures"]["fig5"],
     script:
         "../scripts/fig5_data.py"
 
@@ -23,5 +25,7 @@ rule fig5:
         png="results/figures/fig5.png",
     log:
         "results/logs/fig5.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/fig5.py"

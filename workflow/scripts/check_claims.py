@@ -1,4 +1,9 @@
 """Rule check_claims: the testable statements of Sec. 2.4 and Sec. 4, from the generated code."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import json
 import os
 

@@ -1,4 +1,9 @@
 """Rule check_equations: every printed equation item against the derivation (sympy)."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import json
 import os
 

@@ -1,4 +1,9 @@
 """Rule derive: the sympy derivation -> artefact JSON + LaTeX + generated numerical module."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 from grainbreak import artefacts, codegen, derivation
 
 der = derivation.derive()

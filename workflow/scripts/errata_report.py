@@ -1,4 +1,9 @@
 """Rule errata_report: results/errata/errata.{json,md,html}."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import json
 
 from grainbreak import report

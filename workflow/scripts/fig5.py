@@ -1,4 +1,9 @@
 """Rule fig5: draw Fig. 5 from results/data/fig5.json."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import json
 
 from grainbreak.figures import plot_fig5

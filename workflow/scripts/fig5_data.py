@@ -1,4 +1,9 @@
 """Rule fig5_data: every number that Fig. 5 draws, from the generated code (no sympy)."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import json
 
 from grainbreak import codegen, params

@@ -1,4 +1,9 @@
 """Rule printed_closed_form: the paper's printed closed forms -> JSON + generated numerical module."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
 import os
 
 from grainbreak import artefacts, codegen, derivation, printed
