@@ -141,7 +141,7 @@ def derive() -> Derivation:
         free.pop(q[d][2])
     psi_free = sum(contact_energy(c, q, R, "pre").subs(free) for c in CONTACTS)
     for d in (1, 2, 3, 4):
-        torque = sp.diff(psi_free, q[d][2]).subs({q[k][2]: 0 for k in (1, 2, 3, 4)}).subs(lin)
+        torque = sp.expand(sp.diff(psi_free, q[d][2]).subs({q[k][2]: 0 for k in (1, 2, 3, 4)})).subs(lin)
         out.add(f"torque_{d}", sp.factor(sp.cancel(torque / (R * Delta))),
                 f"d psi / d omega_{d} / (R Delta) at the rotation-free equilibrium (0 = no rotation wanted)",
                 "2.4(1)")
@@ -179,22 +179,24 @@ def derive() -> Derivation:
             key = f"{choice}__{tension}"
             psi_after = out.add(f"psi_after__{key}", sp.expand(psi_after),
                                 f"free energy just after breakage ({choice}, broken tension: {tension})", "40")
-            # psi_before = psi_after at the same u, v, Delta: a quadratic a th^2 + b th + c = 0
-            poly = sp.Poly(sp.expand((psi_after - psi_before).subs(lin)), theta)
-            a2, a1, a0 = (poly.coeff_monomial(theta**p) for p in (2, 1, 0))
+            # psi_before = psi_after at the same u, v, Delta: a quadratic a th^2 + b th + c = 0.
+            # Take the theta-coefficients in (u, v, Delta) first, then insert u = K1e Delta, v = K2e
+            # Delta into those small expressions (expanding the substituted energy is far slower).
+            gap = sp.Poly(sp.expand(psi_after - psi_before), theta)
+            a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
+            a1 = sp.factor(sp.cancel(a1.subs(lin) / Delta))
+            a0 = sp.factor(sp.cancel(a0.subs(lin) / Delta**2))
             out.add(f"theta_quad_a__{key}", sp.factor(a2), "theta^2 coefficient of psi_after - psi_before", "41")
-            out.add(f"theta_quad_b__{key}", sp.factor(sp.cancel(a1 / Delta)),
-                    "theta^1 coefficient / Delta", "41")
-            out.add(f"theta_quad_c__{key}", sp.factor(sp.cancel(a0 / Delta**2)),
-                    "theta^0 coefficient / Delta^2", "41")
-            out.add(f"theta_rad__{key}", sp.factor(sp.cancel(-a0 / a2 / Delta**2)),
+            out.add(f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41")
+            out.add(f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41")
+            out.add(f"theta_rad__{key}", sp.factor(sp.cancel(-a0 / a2)),
                     f"(theta_b / Delta_b)^2 when the linear term vanishes ({choice}, {tension})", "41")
             if a1 == 0:
                 out.add(f"theta_b__{key}", sp.sqrt(out[f"theta_rad__{key}"]) * S("Delta_b"),
                         f"theta_b from psi_before = psi_after ({choice}, {tension})", "41")
             # F just after breakage: d psi_after / d Delta at the same u, v (42) = f0 Delta + f1 R theta
-            F_after = sp.expand(sp.diff(psi_after, Delta).subs(lin))
-            out.add(f"F_after0__{key}", sp.factor(sp.cancel(F_after.subs(theta, 0) / Delta)),
+            F_after = sp.expand(sp.diff(psi_after, Delta))
+            out.add(f"F_after0__{key}", sp.factor(sp.cancel(F_after.subs(theta, 0).subs(lin) / Delta)),
                     f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43")
             out.add(f"F_after_theta__{key}", sp.factor(sp.diff(F_after, theta) / R),
                     f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43")

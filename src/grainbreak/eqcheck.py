@@ -757,24 +757,22 @@ def search_correction(expected_comps, item, ctx, eid, printed_expr, mode, budget
     names_in_expr = sorted({s for s in printed_expr.free_symbols if not s.is_integer}, key=str)
     indices = sorted({s.name for s in printed_expr.free_symbols if s.is_integer} | set(item.free))
     ref = Expected(expected_comps, mode=mode, zero_plastic=zero_plastic)
-    edits = sorted(_edits(printed_expr, names_in_expr, indices), key=lambda t: t[0])
-    with_factor = None
-    for n_tried, (cost, desc, cand) in enumerate(edits):
-        if n_tried > budget:
-            break
+    edits = sorted(_edits(printed_expr, names_in_expr, indices), key=lambda t: t[0])[:budget]
+    prepared = []
+    for cost, desc, cand in edits:  # pass 1: one edit alone
         try:
             pc, ec, _ = _prepare(ref, item, ctx, eid, cand)
             d = _num_diff(pc, ec, ctx, mode)
-        except Exception:  # noqa: BLE001
+        except Exception:  # noqa: BLE001  (an edit that breaks the expression)
             continue
         if d is not None and d < 1e-9:
             return desc, cand
-        if with_factor is None and d is not None and mode == "equal":
+        prepared.append((desc, cand, pc, ec))
+    if mode == "equal":  # pass 2: one edit and one overall factor c * R^a * k^b ...
+        for desc, cand, pc, ec in prepared:
             f = _monomial_factor(pc, ec, ctx)
             if f is not None:
-                with_factor = (f"{desc}, and multiply by {sp.sstr(f)}", sp.Mul(f, cand))
-    if with_factor:
-        return with_factor
+                return f"{desc}, and multiply by {sp.sstr(f)}", sp.Mul(f, cand)
     try:
         pc, ec, _ = _prepare(ref, item, ctx, eid, printed_expr)
         f = _monomial_factor(pc, ec, ctx) if mode == "equal" else None
