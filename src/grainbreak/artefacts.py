@@ -15,7 +15,7 @@ import os
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 DERIVATION_SOURCES = ("geometry", "contact", "derivation", "codegen", "symbols", "parsing")
-PRINTED_SOURCES = ("printed", "transcription", "derivation", "codegen", "symbols", "parsing")
+PRINTED_SOURCES = ("printed", "transcription", "yamlio", "derivation", "codegen", "symbols", "parsing")
 
 
 def inputs_key(paths) -> str:

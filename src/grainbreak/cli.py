@@ -46,15 +46,9 @@ def parse_assignments(items, flag):
 
 
 def load_params_file(path):
-    import yaml
+    from .yamlio import read_yaml
 
-    try:
-        with open(path) as fh:
-            data = yaml.safe_load(fh)
-    except FileNotFoundError:
-        raise InputError(f"--params {path}: file not found") from None
-    except yaml.YAMLError as exc:
-        raise InputError(f"--params {path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    data = read_yaml(path, InputError, f"--params {path}")
     if not isinstance(data, dict):
         raise InputError(f"--params {path}: must be a mapping of parameter names to numbers")
     return data

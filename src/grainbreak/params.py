@@ -137,15 +137,9 @@ def resolve_choices(config: dict, overrides: dict | None = None, where: str = "c
 
 
 def load_config(path) -> dict:
-    import yaml
+    from .yamlio import read_yaml
 
-    try:
-        with open(path) as fh:
-            cfg = yaml.safe_load(fh)
-    except FileNotFoundError:
-        raise ParamError(f"{path}: file not found") from None
-    except yaml.YAMLError as exc:
-        raise ParamError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    cfg = read_yaml(path, ParamError)
     validate_config(cfg, str(path))
     return cfg
 

@@ -74,6 +74,17 @@ def _impact_text(e):
     return imp.get("note", "")
 
 
+def _verdict_text(c):
+    """A claim's verdicts, with the force-proxy and other-reading verdicts where there are any."""
+    join = lambda d: ", ".join(f"{k}: {x}" for k, x in d.items())  # noqa: E731
+    v = join(c["verdict"])
+    if c.get("proxy_verdict"):
+        v += f" (force proxy: {join(c['proxy_verdict'])})"
+    if c.get("verdict_other_reading_of_44"):
+        v += f" (other sign reading of (44): {join(c['verdict_other_reading_of_44'])})"
+    return v
+
+
 def _md_escape(s):
     return str(s).replace("|", "\\|").replace("\n", " ")
 
@@ -109,12 +120,7 @@ def to_markdown(rep: dict) -> str:
                      f"{_md_escape(_impact_text(e))} |")
     L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
     for c in rep["claims"]:
-        v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
-        if c.get("proxy_verdict"):
-            v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
-        if c.get("verdict_other_reading_of_44"):
-            v += " (other sign reading of (44): " + ", ".join(
-                f"{k}: {x}" for k, x in c["verdict_other_reading_of_44"].items()) + ")"
+        v = _verdict_text(c)
         L.append(f"| {c['id']} | {_md_escape(c['reading'])} | {v} | {_md_escape(' / '.join(c['evidence']))} |")
     L += ["", "## Every entry", "", "| id | item | status | evidence |", "|---|---|---|---|"]
     for e in rep["entries"]:
@@ -182,12 +188,7 @@ def to_html(rep: dict) -> str:
         H.append(f"<tr><td>({eid})</td><td>{_mathml(tex)}</td></tr>")
     H.append("</table><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
-        v = ", ".join(f"{k}: {x}" for k, x in c["verdict"].items())
-        if c.get("proxy_verdict"):
-            v += " (force proxy: " + ", ".join(f"{k}: {x}" for k, x in c["proxy_verdict"].items()) + ")"
-        if c.get("verdict_other_reading_of_44"):
-            v += " (other sign reading of (44): " + ", ".join(
-                f"{k}: {x}" for k, x in c["verdict_other_reading_of_44"].items()) + ")"
+        v = _verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
                  f"<td>{esc(v)}</td><td>{'<br>'.join(esc(x) for x in c['evidence'])}</td></tr>")
     H.append("</table><h2>Transcription doubts</h2><ul>")

@@ -9,9 +9,8 @@ import glob
 import os
 from dataclasses import dataclass, field
 
-import yaml
-
 from .parsing import ParseError, parse
+from .yamlio import read_yaml
 
 PAPER_DIR = os.path.join(os.path.dirname(__file__), "..", "..", "paper")
 
@@ -21,13 +20,7 @@ class TranscriptionError(ValueError):
 
 
 def _load_yaml(path):
-    try:
-        with open(path) as fh:
-            return yaml.safe_load(fh)
-    except FileNotFoundError:
-        raise TranscriptionError(f"{path}: file not found") from None
-    except yaml.YAMLError as exc:
-        raise TranscriptionError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    return read_yaml(path, TranscriptionError)
 
 
 def load_symbols(paper_dir=PAPER_DIR) -> dict:

@@ -35,6 +35,7 @@ rule printed_closed_form:
             m=[
                 "printed",
                 "transcription",
+                "yamlio",
                 "derivation",
                 "codegen",
                 "symbols",

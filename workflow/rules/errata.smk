@@ -6,7 +6,15 @@ rule check_equations:
         derivation=rules.derive.output.json,
         code=expand(
             f"{SRC}/{{m}}.py",
-            m=["eqcheck", "audit", "units", "transcription", "parsing", "contact"],
+            m=[
+                "eqcheck",
+                "audit",
+                "units",
+                "transcription",
+                "yamlio",
+                "parsing",
+                "contact",
+            ],
         ),
     output:
         "results/errata/checks.json",
@@ -24,7 +32,7 @@ rule check_claims:
         claims=f"{PAPER}/claims.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["claims", "closedform", "params"]),
+        code=expand(f"{SRC}/{{m}}.py", m=["claims", "closedform", "params", "yamlio"]),
     output:
         "results/errata/claims.json",
     log:
@@ -42,7 +50,7 @@ rule errata_impact:
         parameters=f"{PAPER}/parameters.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["audit", "closedform", "params"]),
+        code=expand(f"{SRC}/{{m}}.py", m=["audit", "closedform", "params", "yamlio"]),
     output:
         "results/errata/impact.json",
     log:

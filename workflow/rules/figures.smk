@@ -3,7 +3,7 @@ rule fig5_data:
     input:
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["closedform", "figures", "params"]),
+        code=expand(f"{SRC}/{{m}}.py", m=["closedform", "figures", "params", "yamlio"]),
     output:
         "results/data/fig5.json",
     log:
