@@ -741,7 +741,11 @@ def _sqrt_completion(printed_expr, gap):
     arg = root.args[0]
     P2 = sp.cancel(sp.expand(printed_expr**2) / arg)
     extra = sp.factor(gap / P2)
-    num, den = sp.fraction(sp.together(arg))
+    # the numerator and denominator as printed (X / d), not as sympy would normalise them
+    dens = [a.args[0] for a in (arg.args if isinstance(arg, sp.Mul) else ()) if isinstance(a, sp.Pow) and a.args[1] == -1]
+    den = sp.Mul(*dens) if dens else sp.Integer(1)
+    num = sp.Mul(*[a for a in arg.args if not (isinstance(a, sp.Pow) and a.args[1] == -1)], evaluate=False) \
+        if dens else arg
     add_num = sp.factor(extra * den)
     new_arg = sp.Mul(sp.Add(num, add_num, evaluate=False), sp.Pow(den, -1, evaluate=False), evaluate=False)
     for path, node in _paths(printed_expr):
