@@ -269,8 +269,21 @@ def impacts(entries, derived_mod, printed_mod, config, choices):
         if imp is not None:
             e.impact = imp
             e.changes_figure = imp.get("changes_figure", [])
-    summary = {"printed_vs_derived_percent": _pct(base, derived), "derived": derived, "printed": base}
+    summary = {"printed_vs_derived_percent": _pct(base, derived), "derived": derived, "printed": base,
+               "validity": validity_at_paper_sets(derived_mod, config, choices)}
     return summary
+
+
+def validity_at_paper_sets(derived_mod, config, choices):
+    """Is the linear closed form valid up to breakage at each of the paper's sets (caps, openings)?"""
+    from .closedform import breakage
+    from .params import resolve
+
+    out = {}
+    for name in SETS:
+        r = breakage(derived_mod, resolve(config, name), choices)
+        out[name] = r.validity or ["valid: no cap reached, no contact opens before breakage"]
+    return out
 
 
 def _names():

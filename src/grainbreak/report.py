@@ -46,6 +46,7 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "entries": entries,
         "claims": claims,
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
+        "validity": impact["summary"]["validity"],
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,
     }
@@ -118,6 +119,9 @@ def to_markdown(rep: dict) -> str:
             L.append(f"| ({e['id']}) | {e['item']} | **{e['status']}** | `{_md_escape(e['printed'])[:160]}` | "
                      f"{'`' + _md_escape(e['corrected'])[:160] + '`' if e['corrected'] else ''} | "
                      f"{_md_escape(_impact_text(e))} |")
+    L += ["", "## Validity of the closed form at the paper's parameter sets (caps (15), (17), (18), contact opening)", ""]
+    for name, notes in rep["validity"].items():
+        L += [f"- {name}: " + "; ".join(notes)]
     L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
     for c in rep["claims"]:
         v = _verdict_text(c)
@@ -186,7 +190,9 @@ def to_html(rep: dict) -> str:
     H.append("</table><h2>Equations as printed</h2><table><tr><th>eq.</th><th>rendered</th></tr>")
     for eid, tex in sorted(rep["equations_latex"].items(), key=lambda kv: int(kv[0])):
         H.append(f"<tr><td>({eid})</td><td>{_mathml(tex)}</td></tr>")
-    H.append("</table><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    H.append("</table><h2>Validity of the closed form at the paper's parameter sets (caps (15), (17), (18), contact opening)</h2><ul>")
+    H += [f"<li>{esc(n)}: {esc('; '.join(v))}</li>" for n, v in rep["validity"].items()]
+    H.append("</ul><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
         v = _verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
