@@ -41,8 +41,16 @@ class Breakage:
 
 
 def _call(mod, name, p):
+    """One generated function at p; a division by zero gives +-inf or nan (judged by the caller),
+    never a warning or an exception."""
+    import numpy as np
+
     f, args = mod.FUNCTIONS[name]
-    return float(f(*[p[a] for a in args]))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        try:
+            return float(f(*[np.float64(p[a]) for a in args]))
+        except ZeroDivisionError:
+            return float("nan")
 
 
 def _finite(x, what):
@@ -70,10 +78,13 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
             D = -abs(D)  # |F^s| = C_S: met on either sign of the shear displacement
         if math.isfinite(D) and D < 0:
             crit[name] = {"reachable": True, "Delta_b": -D, "reason": ""}
+            continue
+        if name == "tension":
+            why = ("the 3-2 contact closes (compression) under loading: K1e > 0" if math.isfinite(D)
+                   else "the 3-2 contact keeps zero normal displacement under loading: K1e = 0")
         else:
-            why = ("the 3-2 contact closes (compression) under loading: K1e > 0"
-                   if name == "tension" else "the 4-3 shear displacement stays zero")
-            crit[name] = {"reachable": False, "Delta_b": None, "reason": why}
+            why = "the 4-3 shear displacement stays zero"
+        crit[name] = {"reachable": False, "Delta_b": None, "reason": why}
     crit["moment"] = {"reachable": False, "Delta_b": None,
                       "reason": "no relative rotation before breakage in the paper's kinematics (omega = 0, (23))"}
     reachable = {k: v["Delta_b"] for k, v in crit.items() if v["reachable"]}
