@@ -2,6 +2,9 @@
 
     grainbreak breakage [--config FILE] [--params FILE] [--set NAME=VALUE ...]
                         [--equations derived|printed] [--choice NAME=VALUE ...] [--json]
+                        [--solver closed|incremental] [--rotations free|locked] [--steps N]
+    grainbreak curve    [--solver closed|incremental] [--rotations free|locked] [--steps N]
+                        [--dmax D] [--json|--csv]  (and the parameter options above)
 
 Defaults: the Fig. 5 parameter set of config/config.yaml.  Bad input: one line on stderr naming
 the key and what is allowed, exit code 2, before anything is computed.
@@ -62,19 +65,53 @@ def _fmt(x, unit=""):
     return f"{x} {unit}".strip()
 
 
-def cmd_breakage(args):
-    from .artefacts import derived_module, printed_module
-    from .closedform import breakage
-
+def _inputs(args):
+    """Configuration, the resolved parameter set and the choices, all validated."""
     cfg = P.load_config(args.config)
     overrides = {}
     if args.params:
         overrides.update(load_params_file(args.params))
-    overrides.update(parse_assignments(args.set, "--set"))
+    from_set = parse_assignments(args.set, "--set")
+    overrides.update(from_set)
     for k, v in list(overrides.items()):
-        overrides[k] = P.check_value(k, v, "--params" if k not in parse_assignments(args.set, "--set") else "--set")
+        overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params")
     choices = P.resolve_choices(cfg, parse_assignments(args.choice, "--choice"))
-    p = P.resolve(cfg, args.parameter_set, overrides)
+    return cfg, P.resolve(cfg, args.parameter_set, overrides), choices
+
+
+def _check_solver_args(args):
+    if args.steps < 1:
+        raise InputError(f"--steps {args.steps}: must be a whole number >= 1")
+    if args.dmax is not None and not (math.isfinite(args.dmax) and args.dmax > 0):
+        raise InputError(f"--dmax {args.dmax}: must be a finite length > 0 (m)")
+
+
+def _incremental(p, choices, args):
+    from .artefacts import derived_module
+    from .closedform import breakage
+    from .solver import SolverError, solve
+
+    _check_solver_args(args)
+    dmax = args.dmax
+    if dmax is None:  # past the closed-form breakage point, so that the drop is on the curve
+        ref = breakage(derived_module(), p, choices)
+        dmax = 1.5 * (ref.Delta_b or 1e-5)
+    try:
+        return solve(p, dmax=dmax, steps=args.steps, rotations=args.rotations,
+                     broken_tension=choices["broken_contact_tension"])
+    except SolverError as exc:
+        raise FloatingPointError(str(exc)) from None
+
+
+def cmd_breakage(args):
+    from .artefacts import derived_module, printed_module
+    from .closedform import breakage
+
+    cfg, p, choices = _inputs(args)
+    if args.solver == "incremental":
+        if args.equations != "derived":
+            raise InputError("--equations printed goes with --solver closed (the printed closed forms)")
+        return _print_incremental_breakage(_incremental(p, choices, args), p, choices, args)
     mod = derived_module() if args.equations == "derived" else printed_module()
     res = breakage(mod, p, choices, args.equations)
     out = {
@@ -119,22 +156,108 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"grainbreak: error: {message} (see grainbreak {self.prog.split()[-1]} --help)\n")
 
 
+def _print_incremental_breakage(curve, p, choices, args):
+    b = curve.breakage
+    i1 = 1  # first loaded point: the elastic ratios
+    D1 = curve.Delta_push[i1]
+    out = {
+        "solver": "incremental", "rotations": curve.rotations, "parameter_set": args.parameter_set,
+        "parameters": p, "choices": choices,
+        "K1e": float(curve.column("ux2")[i1] / -D1), "K2e": float(curve.column("uy2")[i1] / -D1),
+        "k_pre": float(curve.F[i1] / D1),
+        "criterion": b["criterion"] if b else None, "Delta_b": b["Delta_b"] if b else None,
+        "F_b": b["F_b"] if b else None, "F_after": b["F_after"] if b else None,
+        "theta_b": None,
+        "theta_status": "the mechanical route re-equilibrates the assembly; no energy-balance rotation",
+        "status": "ok" if b else "no breakage up to --dmax",
+        "after_breakage": {k: b[k] for k in ("sliding_after", "rolling_after", "open_after") if k in b} if b else {},
+        "max_residual": float(curve.residual.max()), "max_energy_imbalance": float(abs(curve.imbalance).max()),
+        "units": {"Delta_b": "m", "F_b": "N", "F_after": "N", "k_pre": "N/m"},
+        "sign_convention": "Delta_b, F_b, F_after are magnitudes of the downward push and compressive force",
+    }
+    if args.json:
+        json.dump(out, sys.stdout, indent=1, sort_keys=True)
+        sys.stdout.write("\n")
+        return 0
+    for k in ("solver", "rotations", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b", "F_after",
+              "max_residual"):
+        unit = out["units"].get(k, "")
+        print(f"{k:<14} {_fmt(out[k], unit)}")
+    for k, v in out["after_breakage"].items():
+        print(f"{k:<14} {', '.join(v) if v else 'none'}")
+    return 0
+
+
+def cmd_curve(args):
+    from .artefacts import derived_module
+    from .closedform import breakage
+    from .figures import curve_points
+
+    cfg, p, choices = _inputs(args)
+    if args.solver == "closed":
+        res = breakage(derived_module(), p, choices)
+        pts = curve_points(res)
+        rows = [{"Delta": d, "F": f} for d, f in pts]
+        meta = {"solver": "closed", "note": "piecewise linear: event points (origin, breakage, drop)"}
+    else:
+        curve = _incremental(p, choices, args)
+        rows = []
+        for i in range(len(curve.F)):
+            row = {"Delta": float(curve.Delta_push[i]) + 0.0, "F": float(curve.F[i]) + 0.0}
+            row.update({n: float(curve.q[i, j]) for j, n in enumerate(curve.q_names)})
+            for flag in ("broken", "sliding", "rolling", "open"):
+                row[flag] = " ".join(curve.state_names(i, flag))
+            rows.append(row)
+        meta = {"solver": "incremental", "rotations": curve.rotations, "breakage": curve.breakage}
+    if args.csv:
+        import csv
+
+        w = csv.DictWriter(sys.stdout, fieldnames=list(rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.17g}" if isinstance(v, float) else v) for k, v in r.items()})
+        return 0
+    if args.json:
+        json.dump({**meta, "parameters": p, "choices": choices, "points": rows}, sys.stdout, indent=1,
+                  sort_keys=True, default=float)
+        sys.stdout.write("\n")
+        return 0
+    print(f"{'Delta (m)':>14} {'F (N)':>12}")
+    for r in rows:
+        print(f"{r['Delta']:14.6e} {r['F']:12.6g}" + (f"  {r['broken']}" if r.get("broken") else ""))
+    return 0
+
+
+def _common(sp):
+    sp.add_argument("--config", default=None, help="configuration file (default: config/config.yaml)")
+    sp.add_argument("--parameter-set", default="fig5", help="parameter set of the config (default: fig5)")
+    sp.add_argument("--params", metavar="FILE", help="YAML mapping NAME: VALUE applied over the set")
+    sp.add_argument("--set", action="append", metavar="NAME=VALUE",
+                    help="a model symbol (k1n k1s k1m k2n k2s k2m kL mu_s mu_m muL_sigmaL C_N C_S M_C R) "
+                         "or alpha, beta, kL_over_k2s; repeatable")
+    sp.add_argument("--choice", action="append", metavar="NAME=VALUE",
+                    help="theta_b_energy=paper_38|all_contacts, broken_contact_tension=spring|none")
+    sp.add_argument("--solver", choices=("closed", "incremental"), default="closed",
+                    help="closed form (default) or the incremental solver")
+    sp.add_argument("--rotations", choices=("free", "locked"), default="free",
+                    help="incremental solver: discs free to rotate (Sec. 2.1) or locked (the paper's kinematics)")
+    sp.add_argument("--steps", type=int, default=200, help="incremental solver: load steps")
+    sp.add_argument("--dmax", type=float, default=None, help="incremental solver: final push (m)")
+    sp.add_argument("--json", action="store_true", help="machine-readable output (SI units)")
+
+
 def build_parser():
     ap = OneLineParser(prog="grainbreak", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
-    b = sub.add_parser("breakage", help="breakage point of the closed form (elastic stage + energy balance)")
-    b.add_argument("--config", default=None, help="configuration file (default: config/config.yaml)")
-    b.add_argument("--parameter-set", default="fig5", help="parameter set of the config (default: fig5)")
-    b.add_argument("--params", metavar="FILE", help="YAML mapping NAME: VALUE applied over the set")
-    b.add_argument("--set", action="append", metavar="NAME=VALUE",
-                   help="a model symbol (k1n k1s k1m k2n k2s k2m kL mu_s mu_m muL_sigmaL C_N C_S M_C R) "
-                        "or alpha, beta, kL_over_k2s; repeatable")
-    b.add_argument("--choice", action="append", metavar="NAME=VALUE",
-                   help="theta_b_energy=paper_38|all_contacts, broken_contact_tension=spring|none")
+    b = sub.add_parser("breakage", help="breakage point (closed form or incremental solver)")
+    _common(b)
     b.add_argument("--equations", choices=("derived", "printed"), default="derived",
                    help="derived (our derivation) or printed (the paper's closed forms)")
-    b.add_argument("--json", action="store_true", help="machine-readable output (SI units)")
     b.set_defaults(func=cmd_breakage)
+    c = sub.add_parser("curve", help="force-displacement curve")
+    _common(c)
+    c.add_argument("--csv", action="store_true", help="CSV on stdout")
+    c.set_defaults(func=cmd_curve)
     return ap
 
 
