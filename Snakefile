@@ -16,4 +16,6 @@ rule all:
     input:
         rules.derive.output,
         rules.fig5.output,
+        rules.fig6.output,
+        rules.fig7.output,
         rules.errata_report.output,

@@ -46,3 +46,21 @@ figures:
     parameter_set: fig5
     # x-axis extent as a multiple of the larger breakage displacement of the two equation sets
     delta_max_over_delta_b: 1.25
+  fig6: # alpha varied (beta = 2, k2s = 5.25e4 N/m)
+    parameter_sets: [fig6_alpha1.5, fig6_alpha3]
+  fig7: # beta varied (alpha = 3, k2s = 5.25e4 N/m)
+    parameter_sets: [fig7_beta0.6, fig7_beta2]
+
+# The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7.
+solver:
+  rotations: free # boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)
+  steps: 200
+  dmax_over_delta_b: 1.6 # final push as a multiple of the closed-form breakage displacement
+
+# Sec. 3 homogenization: what the paper leaves open in (44)-(56) (grainbreak.homogenization).
+sec3:
+  contacts_per_particle: 4 # N of (56): disc 3 touches discs 4, 2, 1 and 5
+  cell_area: hexagonal # V of (56): 2 sqrt(3) R^2, the Voronoi cell of a disc in a triangular packing
+  stiffness_in_56: current # kn, kt of (56): k1n, k1s before breakage and k2n, k2s after; or k2
+  tangential_from: "4-3" # (54) (contact 4-3), (55) (contact 1-3) or their mean gives eps2^pt - eps1^pt
+  eps1_sign: literal # (44) as printed, or expansion_positive (lateral expansion counted positive)

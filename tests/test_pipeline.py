@@ -24,9 +24,12 @@ pytestmark = pytest.mark.slow
 
 REPO = Path(__file__).resolve().parent.parent
 TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/derivation/derivation.json",
+           "results/figures/fig6.pdf", "results/figures/fig6.png", "results/figures/fig7.pdf",
+           "results/figures/fig7.png",
            "results/errata/errata.json", "results/errata/errata.md", "results/errata/errata.html")
 ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
-ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS
+SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
+ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
 
 
 def repo_files(root: Path) -> list[str]:
@@ -164,7 +167,7 @@ def test_touch_fig5_script_reruns_only_fig5(built):
 
 @pytest.mark.parametrize("eq, expected", [
     ("12", ERRATA_JOBS),  # not used by any figure: only the check and the report
-    ("35", ERRATA_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),  # Fig. 5 overlays it
+    ("35", ERRATA_JOBS | SEC3_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),  # drawn
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
     work, _ = built
@@ -208,7 +211,13 @@ def _bad_choice(cfg):
     return ["theta_b_energy", "bogus"]
 
 
-@pytest.mark.parametrize("mutate", [_bad_R, _unknown_key, _bad_choice], ids=["R=-1", "unknown-key", "choice-bogus"])
+def _bad_sec3(cfg):
+    cfg["sec3"]["cell_area"] = -1.0
+    return ["sec3", "cell_area"]
+
+
+@pytest.mark.parametrize("mutate", [_bad_R, _unknown_key, _bad_choice, _bad_sec3],
+                         ids=["R=-1", "unknown-key", "choice-bogus", "sec3-cell-area"])
 def test_bad_config_rejected_before_any_job(built, mutate):
     work, _ = built
     cfg = yaml.safe_load((work / "config/config.yaml").read_text())

@@ -241,10 +241,16 @@ def impacts(entries, derived_mod, printed_mod, config, choices):
             pct = _pct(alt, ref)
             imp = {"scope": "derived model, theta_b_energy all_contacts vs paper_38", "percent": pct,
                    "largest_percent": _largest(pct), "changes_figure": ["fig5 (F_after) under all_contacts"]}
-        elif (e.id, e.item) in (("47", "du_en"), ("57", "mu")):
-            imp = {"scope": "Sec. 3 stress-strain (Figs. 6-7)", "percent": None, "largest_percent": None,
-                   "changes_figure": ["fig6", "fig7"],
-                   "note": "quantified once the Sec. 3 homogenization is computed (issue on the full solver)"}
+        elif (e.id, e.item) == ("47", "du_en"):
+            imp = {"scope": "Sec. 3 stress-strain (Figs. 6-7)", "percent": None, "largest_percent": 0.0,
+                   "changes_figure": [],
+                   "note": "none on Figs. 6-7: the internal variables (50), (51) as printed follow from the first, "
+                           "correct line of (47), and grainbreak.homogenization uses them; only a reader who "
+                           "worked from the second line would get 2R^2 and cos(theta) into eps^pn"}
+        elif (e.id, e.item) == ("57", "mu"):
+            imp = {"scope": "Sec. 3 couple stress", "percent": None, "largest_percent": 0.0, "changes_figure": [],
+                   "note": "none on Figs. 6-7 (they draw sigma_d and eps_v, not the couple stress); as printed, "
+                           "mu_1 = mu_2 = N R^4 (kt + kr)(kappa_1 + kappa_2 - ...)/V, not mu_i ~ kappa_i"}
         elif e.id == "params" and e.item == "mu_m":
             imp = _mu_m_impact(derived_mod, config, choices)
         elif e.id == "params" and e.item == "kL":

@@ -3,8 +3,8 @@
 Every verdict comes from the generated closed-form code (derived and, where the printed formulas
 say something, printed), at the paper's parameter sets and over a sweep of alpha and beta.
 Verdicts: holds, fails, partial (holds only in part of the range, with the range), unverifiable.
-Stress statements are judged on their force counterparts (F_b, F_b - F_after) until the Sec. 3
-stress of (56) is computed (issue on the full solver); the verdict says so.
+Stress statements are judged on -sigma_d of (56) along the paper's route (grainbreak.homogenization,
+config sec3); the verdict on the force counterpart (F_b, F_b - F_after) is given beside it.
 """
 
 from __future__ import annotations
@@ -25,10 +25,17 @@ def _p(base, alpha, beta, k2s, kL_ratio):
     return p
 
 
+SEC3 = {}
+
+
 def _at_breakage(mod, p, choices):
+    from .homogenization import check_sec3, closed_form_path
+
     r = evaluate(mod, p, choices)
     if r.Delta_b is None:
         return None
+    path = closed_form_path(p, check_sec3(SEC3), r)  # the paper's route through Sec. 3
+    sig_b, sig_a = -path[1]["sigma_d"], -path[2]["sigma_d"]
     D = -r.Delta_b  # signed Delta < 0
     eps1 = -r.K1e * D / (2 * p["R"])  # (44): u_x(3) / 2R with u_x(3) = -u = -K1e Delta
     eps2 = r.K2e * D / (2 * p["R"])  # (45): u_y(3) / 2R
@@ -36,6 +43,7 @@ def _at_breakage(mod, p, choices):
             "eps2_b": eps2, "eps1_b": eps1, "eps2_mag": abs(eps2), "contraction": -(eps1 + eps2) / 2,
             # the other reading of (44): lateral expansion counted positive (disc 3 on the right)
             "contraction_alt": -(-eps1 + eps2) / 2, "K1e": r.K1e,
+            "sigma_peak": sig_b, "sigma_drop": sig_b - sig_a,
             "criterion": r.criterion}
 
 
@@ -90,13 +98,6 @@ def _trend_claim(mods, base, which, key, sign, fixed, k2s, pair_sets, proxy=""):
     return verdicts, lines
 
 
-def _proxy(verdicts, is_proxy):
-    """Stress statements: the force proxy is evidence, not a verdict on the stress."""
-    if not is_proxy:
-        return {"verdict": verdicts}
-    return {"verdict": {k: "unverifiable" for k in verdicts}, "proxy_verdict": verdicts}
-
-
 def _spans(good):
     spans = []
     for a, b in good:
@@ -111,11 +112,14 @@ def _fmt(x):
     return "—" if x is None else f"{x:.4g}"
 
 
-STRESS_PROXY = ("judged on the force (F_b, F_b - F_after): the stress of (56) needs the Sec. 3 "
-                "homogenization of the full-solver issue; for a fixed cell the stress scales with the force")
+STRESS_NOTE = ("stress = -sigma_d of (56) at the element through disc 3 (grainbreak.homogenization, config "
+               "sec3), along the paper's route (closed form, energy-balance step); peak = just before breakage, "
+               "drop = before minus just after")
 
 
-def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choices, kL_ratio):
+def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choices, kL_ratio, sec3=None):
+    SEC3.clear()
+    SEC3.update(sec3 or {})
     mods = {"derived": derived_mod, "printed": printed_mod}
     base = dict(p_fig67_base)
     base["_kL_ratio"] = kL_ratio
@@ -182,27 +186,37 @@ def evaluate_claims(claims, derived_mod, printed_mod, p_fig5, p_fig67_base, choi
                              f"({100 * (1 - r.F_after / r.F_b):.1f} % drop)")
             ent.update(verdict=verdicts, evidence=lines)
         elif t in ("alpha_peak", "alpha_drop", "alpha_strain", "alpha_contraction"):
-            key = {"alpha_peak": "F_b", "alpha_drop": "drop", "alpha_strain": "eps2_mag",
+            key = {"alpha_peak": "sigma_peak", "alpha_drop": "sigma_drop", "alpha_strain": "eps2_mag",
                    "alpha_contraction": "contraction"}[t]
-            proxy = STRESS_PROXY if t in ("alpha_peak", "alpha_drop") else (
+            proxy = STRESS_NOTE if t in ("alpha_peak", "alpha_drop") else (
                 "strain at breakage |eps2| = K2e Delta_b / 2R ((45)); K2e barely changes, so it follows Delta_b"
                 if t == "alpha_strain" else "contraction = -(eps1 + eps2)/2 at breakage, strains of (44)-(45)")
             v, lines = _trend_claim(mods, {**base}, "alpha", key, +1, 2.0, k2s67, alpha_sets, proxy)
+            if t in ("alpha_peak", "alpha_drop"):
+                vf, lf = _trend_claim(mods, {**base}, "alpha", "F_b" if t == "alpha_peak" else "drop", +1, 2.0,
+                                      k2s67, alpha_sets)
+                lines += [f"force counterpart: {x}" for x in lf]
+                ent["force_verdict"] = vf
             if t == "alpha_contraction":
                 v2, l2 = _trend_claim(mods, {**base}, "alpha", "contraction_alt", +1, 2.0, k2s67, alpha_sets)
                 lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
                 ent["verdict_other_reading_of_44"] = v2
-            ent.update(**_proxy(v, t in ("alpha_peak", "alpha_drop")), evidence=lines)
+            ent.update(verdict=v, evidence=lines)
         elif t in ("beta_peak", "beta_drop", "beta_contraction"):
-            key = {"beta_peak": "F_b", "beta_drop": "drop", "beta_contraction": "contraction"}[t]
+            key = {"beta_peak": "sigma_peak", "beta_drop": "sigma_drop", "beta_contraction": "contraction"}[t]
             sign = -1 if t == "beta_contraction" else +1
-            proxy = STRESS_PROXY if t != "beta_contraction" else "contraction = -(eps1 + eps2)/2 at breakage"
+            proxy = STRESS_NOTE if t != "beta_contraction" else "contraction = -(eps1 + eps2)/2 at breakage"
             v, lines = _trend_claim(mods, {**base}, "beta", key, sign, 3.0, k2s67, beta_sets, proxy)
+            if t != "beta_contraction":
+                vf, lf = _trend_claim(mods, {**base}, "beta", "F_b" if t == "beta_peak" else "drop", +1, 3.0,
+                                      k2s67, beta_sets)
+                lines += [f"force counterpart: {x}" for x in lf]
+                ent["force_verdict"] = vf
             if t == "beta_contraction":
                 v2, l2 = _trend_claim(mods, {**base}, "beta", "contraction_alt", sign, 3.0, k2s67, beta_sets)
                 lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
                 ent["verdict_other_reading_of_44"] = v2
-            ent.update(**_proxy(v, t != "beta_contraction"), evidence=lines)
+            ent.update(verdict=v, evidence=lines)
         else:
             ent.update(verdict={"derived": "unverifiable"}, evidence=[f"no evaluation named {t!r}"])
         out.append(ent)

@@ -72,3 +72,89 @@ def plot_fig5(data, pdf_path, png_path):
     fig.savefig(pdf_path, **meta["pdf"])
     fig.savefig(png_path, dpi=150, **meta["png"])
     plt.close(fig)
+
+
+# ------------------------------------------------------------------- Figs. 6 and 7 (Sec. 3)
+SEC3_X_NOTE = ("x-axis: -eps2 = -u_y(3)/2R, the axial (vertical) compressive strain of the element through "
+               "disc 3 (45) -- the strain conjugate to the loading direction; the paper does not name its x-axis.")
+SEC3_KEYS = ("Delta", "eps1", "eps2", "eps_v", "sigma_d", "sigma_d_avg", "X_t_43", "X_t_13")
+
+
+def _slim(points):
+    return [{k: float(pt[k]) for k in SEC3_KEYS} for pt in points]
+
+
+def sec3_data(cfg, fig, derived_mod, printed_mod):
+    """Every number Fig. 6 or 7 draws: per parameter set the paper's route (closed form, derived and
+    printed equations) and the mechanical route (incremental solver), through Sec. 3."""
+    from .closedform import breakage
+    from .homogenization import along_curve, check_sec3, closed_form_path
+    from .params import resolve, resolve_choices
+    from .solver import solve
+
+    sec3 = check_sec3(cfg.get("sec3") or {})
+    sol = {"rotations": "free", "steps": 200, "dmax_over_delta_b": 1.6, **(cfg.get("solver") or {})}
+    choices = resolve_choices(cfg)
+    out = {"figure": fig, "sec3": sec3, "solver": sol, "choices": choices, "x_note": SEC3_X_NOTE, "sets": {}}
+    for name in cfg["figures"][fig]["parameter_sets"]:
+        p = resolve(cfg, name)
+        entry = {"parameters": p, "alpha": p["k1s"] / p["k2s"], "beta": p["k2n"] / p["k2s"]}
+        for label, mod in (("derived", derived_mod), ("printed", printed_mod)):
+            res = breakage(mod, p, choices, label)
+            entry[f"closed_{label}"] = {"breakage": {k: getattr(res, k) for k in
+                                                     ("criterion", "Delta_b", "F_b", "F_after", "theta_b")},
+                                        "points": _slim(closed_form_path(p, sec3, res)),
+                                        "validity": res.validity}
+        ref = entry["closed_derived"]["breakage"]["Delta_b"] or 1e-5
+        curve = solve(p, dmax=sol["dmax_over_delta_b"] * ref, steps=sol["steps"], rotations=sol["rotations"],
+                      broken_tension=choices["broken_contact_tension"])
+        pts = _slim(along_curve(curve, sec3))
+        entry["solver"] = {"breakage": curve.breakage and {k: curve.breakage[k] for k in
+                                                           ("criterion", "Delta_b", "F_b", "F_after")},
+                           "points": pts, "max_residual": float(curve.residual.max())}
+        out["sets"][name] = entry
+    return out
+
+
+def plot_sec3(data, pdf_path, png_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    vary = "alpha" if data["figure"] == "fig6" else "beta"
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.6))
+    routes = (("closed_derived", dict(ls="-", lw=2.0, marker="o", ms=4), "closed form, derived"),
+              ("closed_printed", dict(ls="--", lw=1.3, marker="s", ms=4, mfc="none"), "closed form, printed"),
+              ("solver", dict(ls="-.", lw=1.0), f"solver ({data['solver']['rotations']} rotations)"))
+    for k, (name, s) in enumerate(data["sets"].items()):
+        color = f"C{k}"
+        tag = f"{'α' if vary == 'alpha' else 'β'} = {s[vary]:g}"
+        for key, style, label in routes:
+            pts = s[key]["points"]
+            x = [-pt["eps2"] * 1e3 for pt in pts]
+            ax1.plot(x, [-pt["sigma_d"] for pt in pts], color=color, label=f"{tag}: {label}", **style)
+            ax2.plot(x, [-pt["eps_v"] * 1e3 for pt in pts], color=color, **style)
+        pts = s["solver"]["points"]
+        ax1.plot([-pt["eps2"] * 1e3 for pt in pts], [-pt["sigma_d_avg"] for pt in pts], color=color, ls=":",
+                 lw=1.0, label=f"{tag}: solver, average stress (1/V) Σ f l")
+    ax1.set_xlabel("−ε₂ (‰), axial compressive strain at disc 3")
+    ax1.set_ylabel("−σ_d = (σ₁ − σ₂)/2 (N/m, 2-D; (56))")
+    ax2.set_xlabel("−ε₂ (‰)")
+    ax2.set_ylabel("−ε_v = −(ε₁ + ε₂)/2 (‰), contraction positive")
+    ax1.set_xlim(left=0)
+    ax2.set_xlim(left=0)
+    ax1.legend(fontsize=6, loc="upper left")
+    num = "6" if data["figure"] == "fig6" else "7"
+    fig.suptitle(f"Fig. {num} reproduced: {'α' if vary == 'alpha' else 'β'} varied — stress–strain (left) and "
+                 "volumetric strain (right)", fontsize=10)
+    sec3 = data["sec3"]
+    fig.text(0.01, 0.01, data["x_note"] + f"\nSec. 3 choices: N = {sec3['contacts_per_particle']}, V = "
+             f"{sec3['cell_area']}, stiffness in (56): {sec3['stiffness_in_56']}, X from {sec3['tangential_from']}, "
+             f"eps1 of (44): {sec3['eps1_sign']}. The original curves are not available (no figure images).",
+             fontsize=6, va="bottom")
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    meta = _reproducible(fig)
+    fig.savefig(pdf_path, **meta["pdf"])
+    fig.savefig(png_path, dpi=150, **meta["png"])
+    plt.close(fig)

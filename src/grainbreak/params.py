@@ -148,7 +148,7 @@ def validate_config(cfg, where="config"):
     """Everything the pipeline needs, checked with one-line messages (the JSON schema runs too)."""
     if not isinstance(cfg, dict):
         raise ParamError(f"{where}: top level must be a mapping")
-    known = {"paper_constants", "choices", "parameter_sets", "figures"}
+    known = {"paper_constants", "choices", "parameter_sets", "figures", "solver", "sec3"}
     for k in cfg:
         if k not in known:
             raise ParamError(f"{where}: unknown key {k!r}; allowed: {', '.join(sorted(known))}")
@@ -180,11 +180,32 @@ def validate_config(cfg, where="config"):
         if not isinstance(pset, dict):
             raise ParamError(f"{where}: parameter_sets.{name} must be a mapping")
         resolve(cfg, name, where=where)
+    sets = ", ".join(cfg["parameter_sets"])
     for fig, spec in (cfg.get("figures") or {}).items():
-        if not isinstance(spec, dict) or spec.get("parameter_set") not in cfg["parameter_sets"]:
-            raise ParamError(f"{where}: figures.{fig}.parameter_set must name one of parameter_sets "
-                             f"({', '.join(cfg['parameter_sets'])})")
+        if not isinstance(spec, dict):
+            raise ParamError(f"{where}: figures.{fig} must be a mapping")
+        names = spec.get("parameter_sets", [spec.get("parameter_set")])
+        if not isinstance(names, list) or not names or any(n not in cfg["parameter_sets"] for n in names):
+            raise ParamError(f"{where}: figures.{fig}: parameter_set(s) must name parameter_sets ({sets})")
         x = spec.get("delta_max_over_delta_b", 1.25)
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not (1.0 < x <= 10.0):
             raise ParamError(f"{where}: figures.{fig}.delta_max_over_delta_b = {x!r}: must be a number in (1, 10]")
+    sol = cfg.get("solver") or {}
+    for k in sol:
+        if k not in ("rotations", "steps", "dmax_over_delta_b"):
+            raise ParamError(f"{where}: solver.{k}: unknown key; allowed: rotations steps dmax_over_delta_b")
+    if sol.get("rotations", "free") not in ("free", "locked"):
+        raise ParamError(f"{where}: solver.rotations = {sol['rotations']!r}: must be one of free, locked")
+    st = sol.get("steps", 200)
+    if isinstance(st, bool) or not isinstance(st, int) or not 1 <= st <= 100000:
+        raise ParamError(f"{where}: solver.steps = {st!r}: must be a whole number in [1, 100000]")
+    x = sol.get("dmax_over_delta_b", 1.6)
+    if isinstance(x, bool) or not isinstance(x, (int, float)) or not (1.0 < x <= 10.0):
+        raise ParamError(f"{where}: solver.dmax_over_delta_b = {x!r}: must be a number in (1, 10]")
+    from .homogenization import check_sec3
+
+    try:
+        check_sec3(cfg.get("sec3") or {}, f"{where}: sec3")
+    except ValueError as exc:
+        raise ParamError(str(exc)) from None
     return cfg

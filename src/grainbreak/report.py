@@ -18,7 +18,21 @@ def _num(x, fmt="{:.4g}"):
     return "—" if x is None else fmt.format(x)
 
 
-def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict) -> dict:
+def routes(sec3_figs: dict) -> list:
+    """The two routes through breakage side by side, per parameter set of Figs. 6 and 7."""
+    rows = []
+    for fig, data in sec3_figs.items():
+        for name, s in data["sets"].items():
+            for key, label in (("closed_derived", "energy balance (38)-(43), derived"),
+                               ("closed_printed", "energy balance (38)-(43), printed"),
+                               ("solver", f"mechanical: re-equilibrium ({data['solver']['rotations']} rotations)")):
+                b = s[key]["breakage"] or {}
+                rows.append({"figure": fig, "set": name, "route": label, "criterion": b.get("criterion"),
+                             "Delta_b": b.get("Delta_b"), "F_b": b.get("F_b"), "F_after": b.get("F_after")})
+    return rows
+
+
+def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None) -> dict:
     entries = checks["entries"] + impact["extra_entries"]
     by_id = {}
     for e in entries:
@@ -47,6 +61,7 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "claims": claims,
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
         "validity": impact["summary"]["validity"],
+        "routes": routes(sec3_figs or {}),
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,
     }
@@ -79,8 +94,8 @@ def _verdict_text(c):
     """A claim's verdicts, with the force-proxy and other-reading verdicts where there are any."""
     join = lambda d: ", ".join(f"{k}: {x}" for k, x in d.items())  # noqa: E731
     v = join(c["verdict"])
-    if c.get("proxy_verdict"):
-        v += f" (force proxy: {join(c['proxy_verdict'])})"
+    if c.get("force_verdict"):
+        v += f" (force counterpart: {join(c['force_verdict'])})"
     if c.get("verdict_other_reading_of_44"):
         v += f" (other sign reading of (44): {join(c['verdict_other_reading_of_44'])})"
     return v
@@ -122,6 +137,10 @@ def to_markdown(rep: dict) -> str:
     L += ["", "## Validity of the closed form at the paper's parameter sets (caps (15), (17), (18), contact opening)", ""]
     for name, notes in rep["validity"].items():
         L += [f"- {name}: " + "; ".join(notes)]
+    L += ["", "## Two routes through breakage (Figs. 6 and 7 sets)", "",
+          "| figure | set | route | criterion | Δ_b (m) | F_b (N) | F after (N) |", "|---|---|---|---|---|---|---|"]
+    L += [f"| {r['figure']} | {r['set']} | {r['route']} | {r['criterion']} | {_num(r['Delta_b'], '{:.5g}')} | "
+          f"{_num(r['F_b'], '{:.5g}')} | {_num(r['F_after'], '{:.5g}')} |" for r in rep["routes"]]
     L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
     for c in rep["claims"]:
         v = _verdict_text(c)
@@ -192,7 +211,12 @@ def to_html(rep: dict) -> str:
         H.append(f"<tr><td>({eid})</td><td>{_mathml(tex)}</td></tr>")
     H.append("</table><h2>Validity of the closed form at the paper's parameter sets (caps (15), (17), (18), contact opening)</h2><ul>")
     H += [f"<li>{esc(n)}: {esc('; '.join(v))}</li>" for n, v in rep["validity"].items()]
-    H.append("</ul><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    H.append("</ul><h2>Two routes through breakage</h2><table><tr><th>figure</th><th>set</th><th>route</th>"
+             "<th>criterion</th><th>Δ_b (m)</th><th>F_b (N)</th><th>F after (N)</th></tr>")
+    H += [f"<tr><td>{r['figure']}</td><td>{esc(r['set'])}</td><td>{esc(r['route'])}</td><td>{r['criterion']}</td>"
+          f"<td>{_num(r['Delta_b'], '{:.5g}')}</td><td>{_num(r['F_b'], '{:.5g}')}</td>"
+          f"<td>{_num(r['F_after'], '{:.5g}')}</td></tr>" for r in rep["routes"]]
+    H.append("</table><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
         v = _verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"

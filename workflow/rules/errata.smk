@@ -32,7 +32,10 @@ rule check_claims:
         claims=f"{PAPER}/claims.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["claims", "closedform", "params", "yamlio"]),
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=["claims", "closedform", "params", "yamlio", "homogenization"],
+        ),
     output:
         "results/errata/claims.json",
     log:
@@ -68,6 +71,8 @@ rule errata_report:
         claims="results/errata/claims.json",
         impact="results/errata/impact.json",
         fig5="results/data/fig5.json",
+        fig6="results/data/fig6.json",
+        fig7="results/data/fig7.json",
         code=f"{SRC}/report.py",
     output:
         json="results/errata/errata.json",

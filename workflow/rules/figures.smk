@@ -29,3 +29,62 @@ rule fig5:
         "../envs/grainbreak.yaml"
     script:
         "../scripts/fig5.py"
+
+
+rule sec3_data:
+    """Every number Fig. 6 / Fig. 7 draws: both routes through breakage, through Sec. 3."""
+    input:
+        derived=rules.derive.output.code,
+        printed=rules.printed_closed_form.output.code,
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=[
+                "closedform",
+                "figures",
+                "params",
+                "yamlio",
+                "solver",
+                "homogenization",
+                "contact",
+            ],
+        ),
+    output:
+        "results/data/{fig}.json",
+    log:
+        "results/logs/sec3_data_{fig}.log",
+    wildcard_constraints:
+        fig="fig6|fig7",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/sec3_data.py"
+
+
+rule fig6:
+    """Fig. 6: alpha varied; stress-strain and volumetric strain."""
+    input:
+        "results/data/fig6.json",
+    output:
+        pdf="results/figures/fig6.pdf",
+        png="results/figures/fig6.png",
+    log:
+        "results/logs/fig6.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/fig6.py"
+
+
+rule fig7:
+    """Fig. 7: beta varied; stress-strain and volumetric strain."""
+    input:
+        "results/data/fig7.json",
+    output:
+        pdf="results/figures/fig7.pdf",
+        png="results/figures/fig7.png",
+    log:
+        "results/logs/fig7.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/fig7.py"

@@ -52,9 +52,35 @@ properties:
         C_N: {$ref: "#/definitions/positive"}
         C_S: {$ref: "#/definitions/positive"}
         M_C: {$ref: "#/definitions/positive"}
+  solver:
+    type: object
+    additionalProperties: false
+    properties:
+      rotations: {enum: [free, locked]}
+      steps: {type: integer, minimum: 1, maximum: 100000}
+      dmax_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
+  sec3:
+    type: object
+    additionalProperties: false
+    properties:
+      contacts_per_particle: {type: integer, minimum: 1}
+      cell_area:
+        oneOf:
+          - {const: hexagonal}
+          - {type: number, exclusiveMinimum: 0}
+      stiffness_in_56: {enum: [current, k2]}
+      tangential_from: {enum: ["4-3", "1-3", mean]}
+      eps1_sign: {enum: [literal, expansion_positive]}
   figures:
     type: object
     properties:
+      fig6: &sec3fig
+        type: object
+        additionalProperties: false
+        required: [parameter_sets]
+        properties:
+          parameter_sets: {type: array, minItems: 1, items: {type: string}}
+      fig7: *sec3fig
       fig5:
         type: object
         additionalProperties: false

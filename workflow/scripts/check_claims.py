@@ -19,6 +19,7 @@ res = claims.evaluate_claims(
     params.resolve(cfg, "fig6_alpha3"),
     params.resolve_choices(cfg),
     cfg["choices"]["kL_over_k2s"],
+    cfg.get("sec3"),
 )
 with open(snakemake.output[0], "w") as fh:
     json.dump(res, fh, indent=1, sort_keys=True)

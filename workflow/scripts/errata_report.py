@@ -14,8 +14,9 @@ for e in checks["entries"]:
     key = f"{e['id']}/{e['item']}"
     e["impact"] = impact["impact"].get(key)
     e["changes_figure"] = impact["changes_figure"].get(key, [])
+sec3_figs = {f: json.load(open(getattr(snakemake.input, f))) for f in ("fig6", "fig7")}
 rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json.load(open(snakemake.input.fig5)),
-                   checks["equations_latex"])
+                   checks["equations_latex"], sec3_figs)
 with open(snakemake.output.json, "w") as fh:
     json.dump(rep, fh, indent=1, sort_keys=True)
     fh.write("\n")

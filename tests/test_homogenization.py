@@ -1,0 +1,92 @@
+"""Sec. 3 along both routes: consistency, the printed (56), scaling, bad choices."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from grainbreak import artefacts, closedform, eqcheck, homogenization as H, params, solver, transcription
+
+CH = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return params.load_config(artefacts.REPO + "/config/config.yaml")
+
+
+def test_closed_form_path_equals_locked_solver_before_breakage(cfg):
+    """Same kinematics (omega = 0, (23)) -> the same Sec. 3 quantities at the breakage point."""
+    p = params.resolve(cfg, "fig6_alpha3")
+    sec3 = H.check_sec3({})
+    res = closedform.breakage(artefacts.derived_module(), p, CH)
+    cf = H.closed_form_path(p, sec3, res)[1]  # just before breakage
+    curve = solver.solve(p, dmax=1.2 * res.Delta_b, steps=12, rotations="locked")
+    sv = H.along_curve(curve, sec3)[curve.breakage["index_before"]]
+    for k in ("eps1", "eps2", "eps_v", "sigma_d", "sigma_d_avg", "X_t_43", "X_t_13"):
+        assert sv[k] == pytest.approx(cf[k], rel=1e-8), k
+
+
+def test_stress_formula_is_the_transcribed_56():
+    """homogenization's sigma_1, sigma_2 = the index expansion of paper/equations/eq56.yaml in
+    principal axes (eps_12 = eps_21 = 0), with its own e1, e2, X."""
+    eq = transcription.load_equations(ids=["56"])["56"].items["sigma"]
+    ctx = eqcheck._ctx_sec3()
+    e1, e2, X = sp.symbols("e1 e2 X", real=True)
+    comps = {}
+    for i in (1, 2):
+        val, _ = eqcheck.expand_index(eq.rhs, {"i": i, "j": i}, ctx)
+        comps[i] = val
+    en = {(1, 1): e1, (2, 2): e2, (1, 2): 0, (2, 1): 0}
+    t1 = sp.Symbol("t1", real=True)
+    et = {(1, 1): t1, (2, 2): t1 + X, (1, 2): 0, (2, 1): 0}
+    rep = {}
+    for (a, b), v in en.items():
+        rep[sp.Symbol(f"eps{a}{b}", real=True)] = v
+        rep[sp.Symbol(f"eps_pn{a}{b}", real=True)] = 0
+        rep[sp.Symbol(f"eps_pt{a}{b}", real=True)] = v - et[a, b]
+    N, R, V, kn, kt = (eqcheck.S(n) for n in ("N", "R", "V", "kn", "kt"))
+    C = N * R**2 / (4 * V)
+    want = {1: C * (kn * (3 * e1 + e2) - kt * X), 2: C * (kn * (e1 + 3 * e2) + kt * X)}
+    for i in (1, 2):
+        assert sp.simplify(comps[i].xreplace(rep) - want[i]) == 0
+    # and the module's numbers are that formula
+    p = dict(R=1e-3, k1n=3.0, k1s=2.0, k1m=1.0, k2n=1.5, k2s=1.0, k2m=1.0, kL=1.0)
+    forces = {c.name: (0.0, 0.0, 0.0) for c in H.CONTACTS}
+    forces["5-3"] = (-2e-6, 0.0, 0.0)
+    forces["4-3"] = (-3e-6, 1e-6, 0.0)
+    out = H.element(p, H.check_sec3({}), 0.0, -1e-6, forces, False, 1e-6)
+    sec3 = H.check_sec3({})
+    Cn = sec3["contacts_per_particle"] * p["R"] ** 2 / (4 * H.cell_area(sec3, p["R"]))
+    assert out["sigma1"] == pytest.approx(Cn * (p["k1n"] * (3 * out["e1_n"] + out["e2_n"]) - p["k1s"] * out["X_t"]))
+
+
+def test_scaling_stiffness_leaves_stress_at_breakage(cfg):
+    p = params.resolve(cfg, "fig6_alpha3")
+    sec3 = H.check_sec3({})
+    mod = artefacts.derived_module()
+    a = H.closed_form_path(p, sec3, closedform.breakage(mod, p, CH))[1]
+    q = dict(p)
+    for k in ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL"):
+        q[k] = 10 * p[k]
+    b = H.closed_form_path(q, sec3, closedform.breakage(mod, q, CH))[1]
+    # invariant but for the finite-geometry angle t43 = -asin((R - u_x3)/2R) of (51), u/R ~ 1e-3
+    assert b["sigma_d"] == pytest.approx(a["sigma_d"], rel=1e-2)
+    assert b["sigma_d"] != a["sigma_d"]
+    assert b["eps2"] == pytest.approx(a["eps2"] / 10, rel=1e-10)
+
+
+def test_average_stress_is_compressive_and_close_to_56_in_the_elastic_stage(cfg):
+    """A cross-check, not an identity: both stresses of the element, same sign, within 5 % (fig6 sets)."""
+    for name in ("fig6_alpha1.5", "fig6_alpha3"):
+        p = params.resolve(cfg, name)
+        res = closedform.breakage(artefacts.derived_module(), p, CH)
+        pt = H.closed_form_path(p, H.check_sec3({}), res)[1]
+        assert pt["sigma_d"] < 0 and pt["sigma_d_avg"] < 0
+        assert pt["sigma_d_avg"] == pytest.approx(pt["sigma_d"], rel=0.05)
+
+
+@pytest.mark.parametrize("bad, key", [({"cell_area": -1}, "cell_area"), ({"contacts_per_particle": 0}, "contacts"),
+                                      ({"stiffness_in_56": "k3"}, "stiffness_in_56"), ({"nope": 1}, "nope")])
+def test_bad_sec3_choice(bad, key):
+    with pytest.raises(ValueError, match=key):
+        H.check_sec3(bad)
