@@ -79,13 +79,13 @@ import numpy as np
 from . import contact as cl
 from .geometry import CONTACTS, CONTACT_NAMES
 from .params import check_value
+from .symbols import MODEL_PARAMETERS, STIFFNESSES
 
 __all__ = ["solve", "Curve", "SolverError", "STIFFNESS", "PARAMETERS", "Q_NAMES"]
 
 #: The 14 model parameters the solver needs (params.MODEL_PARAMETERS / symbols).
-PARAMETERS = ("R", "k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL", "mu_s", "mu_m", "muL_sigmaL",
-              "C_N", "C_S", "M_C")
-STIFFNESS_KEYS = ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL")
+PARAMETERS = MODEL_PARAMETERS
+STIFFNESS_KEYS = STIFFNESSES
 
 #: Which stiffnesses each kind of contact uses before ('pre') / after ('post') breakage: the table of
 #: derivation.stiffness (Sec. 2.2 (1)-(4)), restated without sympy; tests/test_solver.py checks that
