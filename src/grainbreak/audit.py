@@ -227,7 +227,8 @@ def impacts(entries, derived_mod, printed_mod, config, choices):
             new = _results(_Mod(printed_mod, {e.item: corrected_funcs[e.item]}), config, choices)
             pct = _pct(new, base)
             imp = {"scope": "printed closed form with this correction alone, vs as printed",
-                   "percent": pct, "largest_percent": _largest(pct), "changes_figure": ["fig5"]}
+                   "percent": pct, "largest_percent": _largest(pct),
+                   "changes_figure": ["fig5", "fig6 (printed lines)", "fig7 (printed lines)"]}
         elif e.id == "41" and e.item == "theta_b":
             new = _results(_Mod(printed_mod, {k: v for k, v in corrected_funcs.items() if k.startswith("theta_rad")}),
                            config, choices)
@@ -240,7 +241,7 @@ def impacts(entries, derived_mod, printed_mod, config, choices):
             ref = _results(derived_mod, config, {**choices, "theta_b_energy": "paper_38"})
             pct = _pct(alt, ref)
             imp = {"scope": "derived model, theta_b_energy all_contacts vs paper_38", "percent": pct,
-                   "largest_percent": _largest(pct), "changes_figure": ["fig5 (F_after) under all_contacts"]}
+                   "largest_percent": _largest(pct), "changes_figure": ["fig5, fig6, fig7 (closed-form lines) under all_contacts"]}
         elif (e.id, e.item) == ("47", "du_en"):
             imp = {"scope": "Sec. 3 stress-strain (Figs. 6-7)", "percent": None, "largest_percent": 0.0,
                    "changes_figure": [],
@@ -262,7 +263,7 @@ def impacts(entries, derived_mod, printed_mod, config, choices):
             pct = {k: _pct(v, ref) for k, v in rows.items() if k != "kL_over_k2s=1"}
             imp = {"scope": "derived model, kL = (0.1, 10) k2s vs our choice kL = k2s", "percent": pct,
                    "largest_percent": max((abs(_largest(v)) for v in pct.values()), default=0.0),
-                   "changes_figure": ["fig5"]}
+                   "changes_figure": ["fig5", "fig6", "fig7"]}
         elif e.id == "params" and e.item == "muL_sigmaL":
             imp = _lateral_threshold(derived_mod, config, choices)
         elif e.id == "params" and e.item == "M_C":

@@ -222,7 +222,7 @@ def _derived(name, reference=None, rename=None, mode="equal", assumptions=()):
 
 
 def _definition(status="unverifiable", evidence="a definition of the micropolar theory quoted from ref. [14]; "
-                "nothing in the model to check it against (dimensions checked)"):
+                "nothing in the model to check it against"):
     def build(ctx):
         return Expected(None, "definition", status=status, evidence=evidence)
     return build
