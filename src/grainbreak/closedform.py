@@ -180,3 +180,27 @@ def breakage(mod, p, choices, equations="derived", with_contacts=True) -> Breaka
         res.contacts = contact_states(mod, p, res.Delta_b)
         res.validity = validity(res.contacts, p, res)
     return res
+
+
+def breakage_point_vectorized(mod, P: dict, chunk: int = 16384):
+    """Breakage point of many parameter sets at once (numpy arrays of equal length in P).
+
+    Returns (Delta_b, F_b, criterion) with criterion 0 = tension, 1 = shear, -1 = unreachable (then
+    Delta_b = F_b = inf, an explicit status, not a NaN).  Uses the generated group function
+    `breakage_point` (shared subexpressions) over cache-sized chunks."""
+    import numpy as np
+
+    f, args, members = mod.GROUPS["breakage_point"]
+    n = len(next(iter(P.values())))
+    Db, Fb, crit = np.empty(n), np.empty(n), np.empty(n, dtype=np.int8)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for s in range(0, n, chunk):
+            sl = slice(s, s + chunk)
+            Dt, Ds, k = f(*[P[a][sl] for a in args])
+            t = np.where(np.isfinite(Dt) & (Dt < 0), -Dt, np.inf)
+            sh = np.where(np.isfinite(Ds) & (Ds != 0), np.abs(Ds), np.inf)
+            d = np.minimum(t, sh)
+            Db[sl] = d
+            Fb[sl] = np.where(np.isfinite(d), k * d, np.inf)
+            crit[sl] = np.where(np.isfinite(d), np.where(t <= sh, 0, 1), -1)
+    return Db, Fb, crit

@@ -13,6 +13,10 @@ import json
 import sys
 
 
+#: Functions returning several quantities at once with shared subexpressions (vectorized use).
+GROUPS = {"breakage_point": ("Delta_b_tension", "Delta_b_shear", "k_pre")}
+
+
 def generate(json_path, py_path, names=None, key=""):
     import sympy as sp
     from sympy.printing.numpy import NumPyPrinter
@@ -44,6 +48,24 @@ def generate(json_path, py_path, names=None, key=""):
         lines.append(f"    return {printer.doprint(reduced)}" + (" + 0 * numpy.float64(0)" if not args else ""))
         lines.append("")
         table.append(f"    {name!r}: ({name}, {tuple(args)!r}),")
+    groups = []
+    for gname, members in GROUPS.items():
+        if not all(m in exprs for m in members):
+            continue
+        group = [exprs[m] for m in members]
+        args = sorted({str(x) for e in group for x in e.free_symbols})
+        reps, reduced = sp.cse(group, symbols=sp.numbered_symbols("_x"), optimizations="basic")
+        lines.append(f"def {gname}({', '.join(args)}):")
+        lines.append(f'    """{", ".join(members)} at once (shared subexpressions; numpy arrays welcome)."""')
+        for sym, sub in reps:
+            lines.append(f"    {sym} = {printer.doprint(sub)}")
+        lines.append(f"    return ({', '.join(printer.doprint(r) for r in reduced)})")
+        lines.append("")
+        groups.append(f"    {gname!r}: ({gname}, {tuple(args)!r}, {tuple(members)!r}),")
+    lines.append("GROUPS = {")
+    lines.extend(groups)
+    lines.append("}")
+    lines.append("")
     lines.append("FUNCTIONS = {")
     lines.extend(table)
     lines.append("}")
