@@ -16,6 +16,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 CRITERIA = ("tension", "shear", "moment")
+STIFF = ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL")
 
 
 @dataclass
@@ -65,15 +66,20 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
     mod exposes K1e, K2e, k_pre, Delta_b_tension, Delta_b_shear and the energy-balance functions
     (theta_rad__*, theta_quad_*__*, F_after0__*, F_after_theta__*) under the derivation's names.
     """
+    # Every function is homogeneous in the stiffnesses: evaluate at stiffnesses / k2s (no overflow or
+    # underflow for any stiffness level) and scale the dimensioned results back.
+    scale = p["k2s"]
+    p_dim = p
+    p = {**p, **{k: p[k] / scale for k in STIFF if k in p}}
     K1e = _finite(_call(mod, "K1e", p), "K1e")
     K2e = _finite(_call(mod, "K2e", p), "K2e")
     p = {**p, "K1e": K1e, "K2e": K2e}  # printed forms are written in terms of K1e, K2e
-    k_pre = _finite(_call(mod, "k_pre", p), "F/Delta")
+    k_pre = _finite(_call(mod, "k_pre", p), "F/Delta") * scale
     crit = {}
     # Loading pushes disc 4 down: the signed Delta decreases from 0.  A criterion is reachable if
     # the signed Delta at which it is met is negative.
     for name in ("tension", "shear"):
-        D = _call(mod, f"Delta_b_{name}", p)
+        D = _call(mod, f"Delta_b_{name}", p) / scale
         if name == "shear":
             D = -abs(D)  # |F^s| = C_S: met on either sign of the shear displacement
         if math.isfinite(D) and D < 0:
@@ -105,10 +111,15 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
         b = _call(mod, f"theta_quad_b__{key}", p) * (-Db)
         c = _call(mod, f"theta_quad_c__{key}", p) * Db**2
         disc = b * b - 4 * a * c
+        if not math.isfinite(disc):
+            raise FloatingPointError(f"theta_b quadratic is not finite (a={a!r}, b={b!r}, c={c!r})")
         if disc < 0:
             out.theta_status = "imaginary: psi_after(theta) never reaches psi_before"
         else:
-            roots = sorted(r for r in ((-b - math.sqrt(disc)) / (2 * a), (-b + math.sqrt(disc)) / (2 * a)) if r >= 0)
+            # the cancellation-free pair of roots: q = -(b + sign(b) sqrt(disc)) / 2, roots q/a and c/q
+            q = -(b + math.copysign(math.sqrt(disc), b)) / 2
+            pair = (q / a, c / q) if q != 0 else (0.0, 0.0)
+            roots = sorted(r for r in pair if r >= 0)
             if roots:
                 out.theta_b = roots[0]
             else:
@@ -119,12 +130,12 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
             out.theta_status = "imaginary: the radicand of (41) is negative"
         else:
             out.theta_b = math.sqrt(rad) * Db
-    f0 = _call(mod, f"F_after0__{key}", p)
-    f1 = _call(mod, f"F_after_theta__{key}", p) if f"F_after_theta__{key}" in mod.FUNCTIONS else 0.0
+    f0 = _call(mod, f"F_after0__{key}", p) * scale
+    f1 = _call(mod, f"F_after_theta__{key}", p) * scale if f"F_after_theta__{key}" in mod.FUNCTIONS else 0.0
     if f1 != 0.0 and out.theta_b is None:
         out.F_after = None
     else:
-        out.F_after = f0 * Db - f1 * p["R"] * (out.theta_b or 0.0)
+        out.F_after = f0 * Db - f1 * p_dim["R"] * (out.theta_b or 0.0)
     if out.theta_b is None:
         out.status = "imaginary"
     return out
