@@ -9,6 +9,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/errata.smk"
+include: "workflow/rules/benchmarks.smk"
 
 
 rule all:
@@ -19,3 +20,5 @@ rule all:
         rules.fig6.output,
         rules.fig7.output,
         rules.errata_report.output,
+        rules.fig_work_precision.output,
+        rules.stress_test.output,

@@ -64,3 +64,10 @@ sec3:
   stiffness_in_56: current # kn, kt of (56): k1n, k1s before breakage and k2n, k2s after; or k2
   tangential_from: "4-3" # (54) (contact 4-3), (55) (contact 1-3) or their mean gives eps2^pt - eps1^pt
   eps1_sign: literal # (44) as printed, or expansion_positive (lateral expansion counted positive)
+
+# Benchmarks (results/benchmarks/): the stress test's size in the default build (a larger run:
+# raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample.
+benchmarks:
+  stress_test_n: 2000
+  seed: 0
+  throughput_n: 1000000

@@ -29,7 +29,9 @@ TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/deri
            "results/errata/errata.json", "results/errata/errata.md", "results/errata/errata.html")
 ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
 SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
-ALL_JOBS = {"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
+BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
+ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
+            | BENCH_JOBS)
 
 
 def repo_files(root: Path) -> list[str]:
@@ -163,6 +165,14 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"}, changed
     again = snakemake(work, "-j2", "-n")
     assert "Nothing to be done" in again.output, again.output[-3000:]
+
+
+def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
+    """From nothing, `snakemake results/figures/fig6.pdf` runs only what Fig. 6 needs."""
+    work = copy_repo(tmp_path_factory.mktemp("fig6only"))
+    r = snakemake(work, "-j2", "-n", "results/figures/fig6.pdf")
+    assert r.returncode == 0, r.output[-3000:]
+    assert set(job_stats(r.output)) == {"derive", "printed_closed_form", "sec3_data", "fig6"}, job_stats(r.output)
 
 
 @pytest.mark.parametrize("eq, expected", [

@@ -19,6 +19,8 @@ p = params.resolve(cfg, "fig5")
 data = fig5_data(codegen.load_module({derived!r}, "d"), codegen.load_module({printed!r}, "p"), p,
                  params.resolve_choices(cfg))
 plot_fig5(data, {str(tmp_path / 'f.pdf')!r}, {str(tmp_path / 'f.png')!r})
+from grainbreak import events, homogenization, solver  # the Fig. 6/7 data path
+from grainbreak.figures import plot_sec3, plot_work_precision, sec3_data
 print(json.dumps({{"sympy": "sympy" in sys.modules, "F_b": data["sets"]["derived"]["result"]["F_b"]}}))
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

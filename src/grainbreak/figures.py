@@ -158,3 +158,45 @@ def plot_sec3(data, pdf_path, png_path):
     fig.savefig(pdf_path, **meta["pdf"])
     fig.savefig(png_path, dpi=150, **meta["png"])
     plt.close(fig)
+
+
+def plot_work_precision(data, pdf_path, png_path):
+    """Error against run time (log-log), and the fixed-step solver's error against its step size."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.4))
+    floor = 1e-17
+    for k, solver in enumerate(dict.fromkeys(r["solver"] for r in data["rows"])):
+        rows = [r for r in data["rows"] if r["solver"] == solver]
+        err = [max(v for v in (r["err_Delta_b"], r["err_F_b"], r["err_F_after"], r["err_curve"]) if v is not None)
+               for r in rows]
+        ax1.loglog([r["time_s"] for r in rows], [max(e, floor) for e in err], marker="os^v"[k % 4],
+                   ls="-" if len(rows) > 1 else "none", label=solver)
+    ax1.axvline(1e-3, color="grey", lw=0.6, ls=":")
+    ax1.axhline(1e-12, color="grey", lw=0.6, ls=":")
+    ax1.set_xlabel("median wall time per call (s), warm, in-process")
+    ax1.set_ylabel("max relative error vs 50-digit reference")
+    ax1.set_title("Fig. 5 set, rotations locked: Δ_b, F_b, F after, whole curve", fontsize=8)
+    ax1.legend(fontsize=7)
+    order = data["fixed_step_order"]["rows"]
+    h = [r["h"] for r in order]
+    ax2.loglog(h, [r["err_curve"] for r in order], "o-", label="fixed-step Newton: max curve error")
+    ax2.loglog(h, [r["bound_first_order"] for r in order], "k--", lw=0.8,
+               label="first-order bound |Δslope| h / 4 (theory)")
+    ax2.set_xlabel("step h (m)")
+    ax2.set_ylabel("max |F − F_exact| / max F")
+    kinks = sorted({k for k in data["fixed_step_order"]["events"] if k not in ("start", "end", "re-equilibrated")
+                    and not k.startswith("breakage")})
+    ax2.set_title(f"{order[0]['set']}, rotations free; kinks between nodes: {', '.join(kinks)}", fontsize=8)
+    ax2.legend(fontsize=7)
+    thr = data["throughput"]
+    fig.text(0.01, 0.01, f"Vectorized closed form: {thr['sets_per_s']:.3g} breakage points per second "
+             f"({thr['n']} sets). Timings vary between runs and machines (2 cores here).", fontsize=7)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    meta = _reproducible(fig)
+    fig.savefig(pdf_path, **meta["pdf"])
+    fig.savefig(png_path, dpi=150, **meta["png"])
+    plt.close(fig)

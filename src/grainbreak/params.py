@@ -148,7 +148,7 @@ def validate_config(cfg, where="config"):
     """Everything the pipeline needs, checked with one-line messages (the JSON schema runs too)."""
     if not isinstance(cfg, dict):
         raise ParamError(f"{where}: top level must be a mapping")
-    known = {"paper_constants", "choices", "parameter_sets", "figures", "solver", "sec3"}
+    known = {"paper_constants", "choices", "parameter_sets", "figures", "solver", "sec3", "benchmarks"}
     for k in cfg:
         if k not in known:
             raise ParamError(f"{where}: unknown key {k!r}; allowed: {', '.join(sorted(known))}")
@@ -202,6 +202,13 @@ def validate_config(cfg, where="config"):
     x = sol.get("dmax_over_delta_b", 1.6)
     if isinstance(x, bool) or not isinstance(x, (int, float)) or not (1.0 < x <= 10.0):
         raise ParamError(f"{where}: solver.dmax_over_delta_b = {x!r}: must be a number in (1, 10]")
+    bench = cfg.get("benchmarks") or {}
+    for k, v in bench.items():
+        lo = {"stress_test_n": 1, "seed": 0, "throughput_n": 1}.get(k)
+        if lo is None:
+            raise ParamError(f"{where}: benchmarks.{k}: unknown key; allowed: stress_test_n seed throughput_n")
+        if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+            raise ParamError(f"{where}: benchmarks.{k} = {v!r}: must be a whole number >= {lo}")
     from .homogenization import check_sec3
 
     try:

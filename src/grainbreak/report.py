@@ -32,7 +32,8 @@ def routes(sec3_figs: dict) -> list:
     return rows
 
 
-def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None) -> dict:
+def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None,
+          bench=None) -> dict:
     entries = checks["entries"] + impact["extra_entries"]
     by_id = {}
     for e in entries:
@@ -62,6 +63,7 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
         "validity": impact["summary"]["validity"],
         "routes": routes(sec3_figs or {}),
+        "benchmarks": bench or {},
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,
     }
@@ -88,6 +90,67 @@ def _impact_text(e):
     if isinstance(imp.get("percent"), dict):
         return f"largest change {_num(imp.get('largest_percent'), '{:+.2f}')} % ({imp['scope']})"
     return imp.get("note", "")
+
+
+def _bench_rows(b):
+    wp, st = b.get("work_precision"), b.get("stress_test")
+    rows = []
+    if wp:
+        for r in wp["rows"]:
+            errs = [v for v in (r["err_Delta_b"], r["err_F_b"], r["err_F_after"], r["err_curve"]) if v is not None]
+            rows.append((r["solver"], r["setting"], f"{r['time_s']:.3g}", f"{max(errs):.2g}"))
+    srows = []
+    if st:
+        for k, v in st["outputs"].items():
+            srows.append((k, v.get("n_ok"), f"{v.get('max_rel', float('nan')):.2g}", f"{v.get('p999_rel', float('nan')):.2g}",
+                          f"{v.get('max_ratio', float('nan')):.2g}", str(v.get("argmax", ""))))
+    return rows, srows
+
+
+def _bench_md(b):
+    if not b:
+        return []
+    rows, srows = _bench_rows(b)
+    wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
+    L = ["", "## Speed and accuracy (timings: this machine, not reproducible byte for byte)", "",
+         "![work-precision](../benchmarks/work_precision.png)", "",
+         "| solver | setting | median time (s) | max rel. error |", "|---|---|---|---|"]
+    L += [f"| {a} | {s} | {t} | {e} |" for a, s, t, e in rows]
+    if wp:
+        L += ["", f"Vectorized closed form: {wp['throughput']['sets_per_s']:.3g} breakage points/s. "
+              f"Targets met: {wp['meets']}."]
+    if st:
+        L += ["", f"Stress test: {st['n_random']} random sets over {st['decades']} decades + {st['n_edge']} edge "
+              f"cases; set statuses (float64) {st['set_status_f64']}; mismatches {st['status_mismatch']}.", "",
+              "| output | sets ok | max rel. error | 99.9 % | max error / (eps cond) | where |", "|---|---|---|---|---|---|"]
+        L += [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {_md_escape(r[5])} |" for r in srows]
+    return L
+
+
+def _bench_html(b):
+    if not b:
+        return []
+    import base64
+
+    rows, srows = _bench_rows(b)
+    wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
+    H = ["<h2>Speed and accuracy</h2><p>Timings are this machine's (2 cores) and vary between runs.</p>"]
+    if b.get("png"):
+        H.append(f"<img alt='work-precision' style='max-width:100%' src='data:image/png;base64,"
+                 f"{base64.b64encode(b['png']).decode()}'>")
+    H.append("<table><tr><th>solver</th><th>setting</th><th>median time (s)</th><th>max rel. error</th></tr>")
+    H += [f"<tr><td>{html.escape(a)}</td><td>{s}</td><td>{t}</td><td>{e}</td></tr>" for a, s, t, e in rows]
+    H.append("</table>")
+    if wp:
+        H.append(f"<p>Vectorized closed form: {wp['throughput']['sets_per_s']:.3g} breakage points/s. "
+                 f"Targets met: {html.escape(str(wp['meets']))}.</p>")
+    if st:
+        H.append(f"<p>Stress test: {st['n_random']} random sets over {st['decades']} decades + {st['n_edge']} edge "
+                 f"cases; statuses {html.escape(str(st['set_status_f64']))}.</p><table><tr><th>output</th>"
+                 "<th>sets ok</th><th>max rel. error</th><th>99.9 %</th><th>error / (eps cond)</th><th>where</th></tr>")
+        H += ["<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in r) + "</tr>" for r in srows]
+        H.append("</table>")
+    return H
 
 
 def _verdict_text(c):
@@ -141,6 +204,7 @@ def to_markdown(rep: dict) -> str:
           "| figure | set | route | criterion | Δ_b (m) | F_b (N) | F after (N) |", "|---|---|---|---|---|---|---|"]
     L += [f"| {r['figure']} | {r['set']} | {r['route']} | {r['criterion']} | {_num(r['Delta_b'], '{:.5g}')} | "
           f"{_num(r['F_b'], '{:.5g}')} | {_num(r['F_after'], '{:.5g}')} |" for r in rep["routes"]]
+    L += _bench_md(rep.get("benchmarks") or {})
     L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
     for c in rep["claims"]:
         v = _verdict_text(c)
@@ -216,7 +280,9 @@ def to_html(rep: dict) -> str:
     H += [f"<tr><td>{r['figure']}</td><td>{esc(r['set'])}</td><td>{esc(r['route'])}</td><td>{r['criterion']}</td>"
           f"<td>{_num(r['Delta_b'], '{:.5g}')}</td><td>{_num(r['F_b'], '{:.5g}')}</td>"
           f"<td>{_num(r['F_after'], '{:.5g}')}</td></tr>" for r in rep["routes"]]
-    H.append("</table><h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    H.append("</table>")
+    H += _bench_html(rep.get("benchmarks") or {})
+    H.append("<h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
         v = _verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"

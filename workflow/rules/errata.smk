@@ -20,6 +20,7 @@ rule check_equations:
         "results/errata/checks.json",
     log:
         "results/logs/check_equations.log",
+    priority: 10  # on the critical path of a cold build: start it as soon as the derivation is there
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -73,6 +74,9 @@ rule errata_report:
         fig5="results/data/fig5.json",
         fig6="results/data/fig6.json",
         fig7="results/data/fig7.json",
+        work_precision="results/benchmarks/work_precision.json",
+        work_precision_png="results/benchmarks/work_precision.png",
+        stress_test="results/benchmarks/stress_test.json",
         code=f"{SRC}/report.py",
     output:
         json="results/errata/errata.json",

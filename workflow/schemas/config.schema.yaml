@@ -52,6 +52,13 @@ properties:
         C_N: {$ref: "#/definitions/positive"}
         C_S: {$ref: "#/definitions/positive"}
         M_C: {$ref: "#/definitions/positive"}
+  benchmarks:
+    type: object
+    additionalProperties: false
+    properties:
+      stress_test_n: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0}
+      throughput_n: {type: integer, minimum: 1}
   solver:
     type: object
     additionalProperties: false

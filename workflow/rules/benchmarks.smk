@@ -1,0 +1,65 @@
+rule mp_reference:
+    """The derived functions in mpmath: the 50-digit reference through the same equations."""
+    input:
+        rules.derive.output.json,
+    output:
+        "results/derivation/closed_form_mp.py",
+    log:
+        "results/logs/mp_reference.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/mp_reference.py"
+
+
+rule work_precision:
+    """Run time against error: closed form, event-driven path, fixed-step solver (timings)."""
+    input:
+        derived=rules.derive.output.code,
+        derivation=rules.derive.output.json,
+        mp_code=rules.mp_reference.output[0],
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=["benchmark", "events", "solver", "closedform", "precision"],
+        ),
+    output:
+        csv="results/benchmarks/work_precision.csv",
+        json="results/benchmarks/work_precision.json",
+    log:
+        "results/logs/work_precision.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/work_precision.py"
+
+
+rule fig_work_precision:
+    """The log-log plot of error against run time."""
+    input:
+        "results/benchmarks/work_precision.json",
+    output:
+        pdf="results/benchmarks/work_precision.pdf",
+        png="results/benchmarks/work_precision.png",
+    log:
+        "results/logs/fig_work_precision.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/fig_work_precision.py"
+
+
+rule stress_test:
+    """float64 against the 50-digit reference over 12 decades of every stiffness ratio, with edges."""
+    input:
+        derivation=rules.derive.output.json,
+        mp_code=rules.mp_reference.output[0],
+        code=expand(f"{SRC}/{{m}}.py", m=["stress_test", "precision", "closedform"]),
+    output:
+        "results/benchmarks/stress_test.json",
+    log:
+        "results/logs/stress_test.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    threads: 2
+    script:
+        "../scripts/stress_test.py"
