@@ -6,11 +6,11 @@ from grainbreak import artefacts, benchmark, params, precision
 
 
 @pytest.fixture(scope="module")
-def wp():
+def wp(derivation_json, tmp_path_factory):
     cfg = params.load_config(artefacts.REPO + "/config/config.yaml")
     p = params.resolve(cfg, "fig5")
-    return benchmark.work_precision(p, params.resolve_choices(cfg), precision.mp_module(),
-                                    artefacts.derived_module(), repeats=1)
+    mp = precision.mp_module(derivation_json, str(tmp_path_factory.mktemp("mp") / "closed_form_mp.py"))
+    return benchmark.work_precision(p, params.resolve_choices(cfg), mp, artefacts.derived_module(), repeats=1)
 
 
 def test_exact_solvers_reach_the_reference(wp):

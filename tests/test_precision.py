@@ -10,12 +10,10 @@ import pytest
 from grainbreak import artefacts, closedform, params, precision, stress_test
 
 CONFIG = os.path.join(artefacts.REPO, "config", "config.yaml")
-JSON = precision.DEFAULT_JSON
 CHOICE_SETS = [{"theta_b_energy": e, "broken_contact_tension": t}
                for e in ("paper_38", "all_contacts") for t in ("spring", "none")]
 EPS = np.finfo(float).eps
 
-pytestmark = pytest.mark.skipif(not os.path.exists(JSON), reason="run `snakemake -j2` first (derivation artefact)")
 
 
 @pytest.fixture(scope="module")
@@ -24,8 +22,8 @@ def mp_py(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def mpmod(mp_py):
-    return precision.mp_module(JSON, mp_py)
+def mpmod(mp_py, derivation_json):
+    return precision.mp_module(derivation_json, mp_py)
 
 
 @pytest.fixture(scope="module")
@@ -33,12 +31,12 @@ def f64():
     return artefacts.derived_module()
 
 
-def test_mp_module_is_cached_and_needs_no_regeneration(mp_py, mpmod):
+def test_mp_module_is_cached_and_needs_no_regeneration(mp_py, mpmod, derivation_json):
     text = open(mp_py).read()
     assert "import sympy" not in text and "SOURCE_SHA256" in text
     mtime = os.stat(mp_py).st_mtime_ns
     precision._MODULES.clear()
-    again = precision.mp_module(JSON, mp_py)
+    again = precision.mp_module(derivation_json, mp_py)
     assert os.stat(mp_py).st_mtime_ns == mtime  # loaded from the file, not regenerated
     with mpmath.workdps(50):
         v = again.FUNCTIONS["K1e"][0](*[mpmath.mpf(3)] * 5)
@@ -85,8 +83,8 @@ def test_edge_statuses_are_explicit(mpmod, f64):
         assert abs(got.Delta_b / float(ref.Delta_b) - 1) < 1e-12
 
 
-def test_small_stress_run(mp_py):
-    res = stress_test.run(200, seed=1, mp_py=mp_py, json_path=JSON, cond="mp", processes=1)
+def test_small_stress_run(mp_py, derivation_json):
+    res = stress_test.run(200, seed=1, mp_py=mp_py, json_path=derivation_json, cond="mp", processes=1)
     recs, s = res["records"], res["summary"]
     assert len(recs) == 200 + len(stress_test.edge_cases())
     known_set = {"ok", "unreachable", "imaginary", "no_root", "singular", "overflow"}
@@ -114,9 +112,9 @@ def test_small_stress_run(mp_py):
     assert set(s["status_mismatch"]) <= {"huge stiffness 1e100", "tiny stiffness 1e-100"}
 
 
-def test_complex_step_condition_matches_mpmath(mp_py):
-    a = stress_test.run(30, seed=2, mp_py=mp_py, json_path=JSON, cond="mp", processes=1, edge=False)
-    b = stress_test.run(30, seed=2, mp_py=mp_py, json_path=JSON, cond="cs", processes=1, edge=False)
+def test_complex_step_condition_matches_mpmath(mp_py, derivation_json):
+    a = stress_test.run(30, seed=2, mp_py=mp_py, json_path=derivation_json, cond="mp", processes=1, edge=False)
+    b = stress_test.run(30, seed=2, mp_py=mp_py, json_path=derivation_json, cond="cs", processes=1, edge=False)
     for x, y in zip(a["records"], b["records"]):
         for k in stress_test.OUTPUTS:
             u, v = x["kappa"][k], y["kappa"][k]
