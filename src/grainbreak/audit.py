@@ -147,6 +147,61 @@ def parameter_entries(printed_params: dict, config: dict) -> list:
     return out
 
 
+# ------------------------------------------------------------------------ Sec. 3 choices
+SEC3_ALTERNATIVES = {
+    "contacts_per_particle": ("missing", "N of (56): the number of contacts per particle is used but not given",
+                              [3, 6]),
+    "cell_area": ("missing", "V of (56): the Voronoi cell area is used but not given", [4.0]),  # x R^2
+    "stiffness_in_56": ("ambiguous", "(56) has one k^n, k^t, but the element's contacts have k1 (bonded) and k2 "
+                        "(after breakage, and with disc 1)", ["k2"]),
+    "tangential_from": ("inconsistent", "(54) and (55) determine the same combination "
+                        "(eps2 - eps2^pt) - (eps1 - eps1^pt) twice; before breakage the two values differ", ["1-3", "mean"]),
+    "eps1_sign": ("ambiguous", "(44): with disc 3 on the left, its outward motion counts as a negative eps1",
+                  ["expansion_positive"]),
+}
+
+
+def sec3_entries(derived_mod, config, choices) -> list:
+    """One entry per Sec. 3 choice, with what each alternative does to -sigma_d at breakage (peak and
+    drop) and to the volumetric strain, along the paper's route at the Fig. 6/7 sets."""
+    from .closedform import breakage
+    from .homogenization import check_sec3, closed_form_path
+    from .params import resolve
+
+    base = check_sec3(config.get("sec3") or {})
+    sets = ("fig6_alpha1.5", "fig6_alpha3", "fig7_beta0.6", "fig7_beta2")
+
+    def quantities(sec3):
+        out = {}
+        for name in sets:
+            p = resolve(config, name)
+            path = closed_form_path(p, sec3, breakage(derived_mod, p, choices))
+            out[name] = {"sigma_peak": -path[1]["sigma_d"], "sigma_drop": path[2]["sigma_d"] - path[1]["sigma_d"],
+                         "eps_v_b": -path[1]["eps_v"]}
+        return out
+
+    ref = quantities(base)
+    entries = []
+    for key, (status, why, alts) in SEC3_ALTERNATIVES.items():
+        pct = {}
+        for alt in alts:
+            value = alt * resolve(config, "fig6_alpha3")["R"] ** 2 if key == "cell_area" else alt
+            q = quantities({**base, key: value})
+            pct[f"{key}={alt if key != 'cell_area' else f'{alt:g} R^2'}"] = {
+                s: {k: None if ref[s][k] == 0 else round(100 * (q[s][k] - ref[s][k]) / ref[s][k], 4)
+                    for k in ref[s]} for s in sets}
+        largest = max((abs(v) for a in pct.values() for s in a.values() for v in s.values() if v is not None),
+                      default=0.0)
+        e = _entry("sec3", key, status, f"sec3.{key}: {why}",
+                   f"our choice {key} = {base[key]!r} (config sec3); the impact lists the alternatives",
+                   corrected=f"{key} = {base[key]!r} (our choice)")
+        e.impact = {"scope": "paper's route through Sec. 3 (-sigma_d at breakage, its drop, -eps_v), Figs. 6-7 sets",
+                    "percent": pct, "largest_percent": largest, "changes_figure": ["fig6", "fig7"]}
+        e.changes_figure = ["fig6", "fig7"]
+        entries.append(e)
+    return entries
+
+
 # ------------------------------------------------------------------------------ impact
 class _Mod:
     """A generated module with some functions replaced (a corrected printed equation set)."""

@@ -54,7 +54,10 @@ rule errata_impact:
         parameters=f"{PAPER}/parameters.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["audit", "closedform", "params", "yamlio"]),
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=["audit", "closedform", "params", "yamlio", "homogenization"],
+        ),
     output:
         "results/errata/impact.json",
     log:

@@ -22,10 +22,12 @@ summary = audit.impacts(
     cfg,
     params.resolve_choices(cfg),
 )
+derived_mod = codegen.load_module(snakemake.input.derived, "derived_cf2")
+sec3 = audit.sec3_entries(derived_mod, cfg, params.resolve_choices(cfg))
 out = {
     "impact": {f"{e.id}/{e.item}": e.impact for e in entries if e.impact},
     "changes_figure": {f"{e.id}/{e.item}": e.changes_figure for e in entries if e.changes_figure},
-    "extra_entries": [e.to_dict() for e in extra],
+    "extra_entries": [e.to_dict() for e in extra + sec3],
     "summary": summary,
 }
 with open(snakemake.output[0], "w") as fh:
