@@ -204,8 +204,7 @@ def derive() -> Derivation:
 
 
 def to_record(qty: Quantity) -> dict:
-    from .symbols import POSITIVE  # noqa: F401  (assumptions are re-applied by the parser)
-
+    """A quantity as stored in the artefact (the parser re-applies the symbol assumptions)."""
     return {
         "expr": sp.sstr(qty.expr, full_prec=True),
         "latex": sp.latex(qty.expr),
