@@ -10,6 +10,9 @@ include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/errata.smk"
 include: "workflow/rules/benchmarks.smk"
+include: "workflow/rules/studies.smk"
+include: "workflow/rules/notebook.smk"
+include: "workflow/rules/site.smk"
 
 
 rule all:
@@ -22,3 +25,5 @@ rule all:
         rules.errata_report.output,
         rules.fig_work_precision.output,
         rules.stress_test.output,
+        expand("results/studies/{study}/figure.pdf", study=STUDIES),
+        rules.site.output,

@@ -71,3 +71,37 @@ benchmarks:
   stress_test_n: 2000
   seed: 0
   throughput_n: 1000000
+
+# Parameter studies (results/studies/<name>/): see README "Adding a study". Each varies one or two
+# parameters (a list, or {lin: [a, b, n]} / {log: [a, b, n]}) around a parameter set.
+studies:
+  # The values the paper does not give, over decades (the errata report lists them):
+  kL_sensitivity: # k^L missing: kL = (1e-3 .. 1e3) k2s
+    base: fig5
+    vary: {kL_over_k2s: {log: [1.0e-3, 1.0e+3, 25]}}
+    route: events
+  muL_sigmaL_sensitivity: # mu^L sigma^L missing: the lateral cap, from binding to inactive
+    base: fig5
+    vary: {muL_sigmaL: {log: [1.0, 1.0e+4, 25]}}
+    route: events
+  mu_m_duplicate: # mu^m printed twice (0.02 and 0.55)
+    base: fig5
+    vary: {mu_m: [0.02, 0.55]}
+    route: events
+    plot: force_displacement
+  theta_b_energy_choice: # which rotational energy enters (40)
+    base: fig5
+    vary: {theta_b_energy: [paper_38, all_contacts]}
+    route: closed
+    plot: force_displacement
+  broken_tension_choice: # does a broken contact carry tension?
+    base: fig5
+    vary: {broken_contact_tension: [spring, none]}
+    route: events
+    plot: force_displacement
+  # Where the paper's conclusions hold: the alpha-beta map of the breakage point.
+  alpha_beta_map:
+    base: fig6_alpha3
+    vary: {alpha: {lin: [1.0, 10.0, 37]}, beta: {log: [0.2, 5.0, 37]}}
+    route: closed
+    chunks: 2

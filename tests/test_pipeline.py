@@ -30,8 +30,10 @@ TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/deri
 ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
 SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
 BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
+STUDY_JOBS = {"study_chunk", "study_merge"}
+SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
 ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
-            | BENCH_JOBS)
+            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS)
 
 
 def repo_files(root: Path) -> list[str]:
@@ -148,9 +150,9 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert dry.returncode == 0, dry.output[-5000:]
     stats = job_stats(dry.output)
     assert stats, dry.output[-3000:]
-    assert set(stats) - {"all"} == {"fig5"}, stats
+    assert set(stats) - {"all"} == {"fig5"} | SHOW_JOBS, stats
     assert stats["fig5"] == 1
-    assert rule_lines(dry.output) - {"all"} == {"fig5"}
+    assert rule_lines(dry.output) - {"all"} == {"fig5"} | SHOW_JOBS
     for rule in ("derive", "fig5_data", "printed_closed_form"):
         assert rule not in stats and rule not in rule_lines(dry.output)
     assert tree_state(work / "results") == before, "a dry run changed results/"
@@ -158,11 +160,12 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     # run it for real: only the figure is redrawn, and the copy is up to date again
     real = snakemake(work, "-j2")
     assert real.returncode == 0, real.output[-5000:]
-    assert set(job_stats(real.output)) - {"all"} == {"fig5"}
+    assert set(job_stats(real.output)) - {"all"} == {"fig5"} | SHOW_JOBS
     after = tree_state(work / "results")
     changed = {p for p in after if after[p] != before.get(p)}
     assert {"figures/fig5.pdf", "figures/fig5.png"} <= changed
-    assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"}, changed
+    shown = {"notebook/notebook.ipynb", "notebook/notebook.html", "report.html", "logs/notebook.log", "logs/site.log"}
+    assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"} | shown, changed
     again = snakemake(work, "-j2", "-n")
     assert "Nothing to be done" in again.output, again.output[-3000:]
 
@@ -176,8 +179,8 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
 
 
 @pytest.mark.parametrize("eq, expected", [
-    ("12", ERRATA_JOBS),  # not used by any figure: only the check and the report
-    ("35", ERRATA_JOBS | SEC3_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),  # drawn
+    ("12", ERRATA_JOBS | SHOW_JOBS),  # not used by any figure: only the check and the report (and its readers)
+    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
     work, _ = built
@@ -204,6 +207,22 @@ def test_errata_report_is_complete(built):
     html = (work / "results/errata/errata.html").read_text()
     assert "<math" in html and "http://" not in html.replace("http://www.w3.org/1998/Math/MathML", "")
     assert "https://" not in html and "<script" not in html
+
+
+def test_adding_a_study_runs_only_its_jobs(built):
+    """The README's worked example: a new study is one config entry; a dry run lists only its jobs."""
+    work, _ = built
+    path = work / "config/config.yaml"
+    original = path.read_text()
+    try:
+        path.write_text(original + "  my_beta_scan:\n    base: fig5\n    vary: {beta: {log: [0.5, 4.0, 5]}}\n")
+        dry = snakemake(work, "-j2", "-n")
+        assert dry.returncode == 0, dry.output[-3000:]
+        assert set(job_stats(dry.output)) - {"all"} == STUDY_JOBS | {"site"}, job_stats(dry.output)
+        assert "results/studies/my_beta_scan/figure.pdf" in dry.output
+    finally:
+        path.write_text(original)
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output
 
 
 def _bad_R(cfg):

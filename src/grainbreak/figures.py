@@ -6,6 +6,8 @@ from its event points: the origin, the breakage point, the drop to F_after.
 
 from __future__ import annotations
 
+import math
+
 NOT_AVAILABLE = ("The test data and DEM curves of the original Fig. 5 are not available "
                  "(the source text has no figure images); only the model is drawn. The closed form ends at "
                  "breakage: the rise, and the drop to the force just after breakage (43).")
@@ -66,7 +68,10 @@ def plot_fig5(data, pdf_path, png_path):
     ax.set_title(f"Fig. 5 reproduced: α = {p['k1s'] / p['k2s']:g}, β = {p['k2n'] / p['k2s']:g}, "
                  f"k2s = {p['k2s']:.3g} N/m, kL = {p['kL']:.3g} N/m", fontsize=9)
     ax.legend(fontsize=7, loc="upper left")
-    fig.text(0.01, 0.01, data["note"] + f"\nChoices: {data['choices']}", fontsize=5.5, va="bottom")
+    import textwrap
+
+    fig.text(0.01, 0.01, textwrap.fill(data["note"], 150) + f"\nChoices: {data['choices']}", fontsize=5.5,
+             va="bottom")
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     meta = _reproducible(fig)
     fig.savefig(pdf_path, **meta["pdf"])
@@ -199,4 +204,64 @@ def plot_work_precision(data, pdf_path, png_path):
     meta = _reproducible(fig)
     fig.savefig(pdf_path, **meta["pdf"])
     fig.savefig(png_path, dpi=150, **meta["png"])
+    plt.close(fig)
+
+
+def plot_study(name, study, rows, curves, pdf_path, png_path):
+    """A study's figure: lines (one parameter), a map (two), or the curves of each value."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    keys = list(study["vary"])
+    title = f"study {name}: {' and '.join(keys)} varied around {study['base']} ({study['route']} route)"
+    if study["plot"] == "map":
+        xs = sorted({r[keys[0]] for r in rows})
+        ys = sorted({r[keys[1]] for r in rows})
+        fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
+        for ax, (q, label) in zip(axes, (("Delta_b", "Δ_b (m)"), ("F_b", "F_b (N)"),
+                                          ("rel_drop", "relative drop (F_b − F_after)/F_b"),
+                                          ("criterion_code", "governing: 0 tension, 1 shear, −1 none"))):
+            Z = np.full((len(ys), len(xs)), np.nan)
+            for r in rows:
+                v = r.get(q)
+                if isinstance(v, (int, float)) and v is not None and math.isfinite(v):
+                    Z[ys.index(r[keys[1]]), xs.index(r[keys[0]])] = v
+            m = ax.pcolormesh(xs, ys, Z, shading="nearest", cmap="viridis")
+            ax.set_yscale("log" if all(y > 0 for y in ys) and max(ys) / min(ys) > 10 else "linear")
+            ax.set_xlabel(keys[0])
+            ax.set_ylabel(keys[1])
+            ax.set_title(label, fontsize=8)
+            fig.colorbar(m, ax=ax)
+    elif study["plot"] == "lines":
+        x = [r[keys[0]] for r in rows]
+        fig, axes = plt.subplots(1, 4, figsize=(15, 3.6))
+        for ax, (q, label) in zip(axes, (("Delta_b", "Δ_b (m)"), ("F_b", "F_b (N)"), ("F_after", "F after (N)"),
+                                          ("rel_drop", "relative drop"))):
+            ax.plot(x, [r.get(q) if r.get(q) is not None else np.nan for r in rows], "o-", ms=3)
+            if isinstance(x[0], (int, float)) and min(x) > 0 and max(x) / min(x) > 50:
+                ax.set_xscale("log")
+            ax.set_xlabel(keys[0])
+            ax.set_title(label, fontsize=8)
+    else:
+        fig, ax = plt.subplots(figsize=(6.4, 4.6))
+        for r, c in zip(rows, curves):
+            if not c:
+                continue
+            if study["plot"] == "force_displacement":
+                ax.plot(np.array(c["Delta"]) * 1e6, c["F"], label=f"{keys[0]} = {r[keys[0]]}")
+                ax.set_xlabel("Δ (µm)")
+                ax.set_ylabel("F (N)")
+            else:
+                ax.plot(-np.array(c["eps2"]) * 1e3, -np.array(c["sigma_d"]), label=f"{keys[0]} = {r[keys[0]]}")
+                ax.set_xlabel("−ε₂ (‰)")
+                ax.set_ylabel("−σ_d (N/m)")
+        ax.legend(fontsize=7)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
+    meta = _reproducible(fig)
+    fig.savefig(pdf_path, **meta["pdf"])
+    fig.savefig(png_path, dpi=130, **meta["png"])
     plt.close(fig)

@@ -25,3 +25,12 @@ SRC = "src/grainbreak"
 
 def eq_file(eid):
     return f"{PAPER}/equations/eq{int(eid):02d}.yaml"
+
+
+STUDIES = sorted((config.get("studies") or {}).keys())
+
+
+def study_chunks(wildcards):
+    """The chunk files of one parameter study (config studies.<name>.chunks)."""
+    n = config["studies"][wildcards.study].get("chunks", 1)
+    return [f"results/studies/{wildcards.study}/chunks/{i}.json" for i in range(n)]

@@ -52,6 +52,20 @@ properties:
         C_N: {$ref: "#/definitions/positive"}
         C_S: {$ref: "#/definitions/positive"}
         M_C: {$ref: "#/definitions/positive"}
+  studies:
+    type: object
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      required: [base, vary]
+      properties:
+        base: {type: string}
+        vary: {type: object, minProperties: 1, maxProperties: 2}
+        route: {enum: [closed, events, incremental]}
+        plot: {enum: [lines, map, force_displacement, stress_strain]}
+        chunks: {type: integer, minimum: 1}
+        dmax_over_delta_b: {type: number, exclusiveMinimum: 1}
+        steps: {type: integer, minimum: 1}
   benchmarks:
     type: object
     additionalProperties: false

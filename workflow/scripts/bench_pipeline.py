@@ -56,7 +56,7 @@ def main():
     out = {"cold_build_s": round(cold, 3), "cold_jobs": cold_jobs, "noop_s": round(noop, 3), "noop_jobs": noop_jobs,
            "edit_fig6_script_s": round(edit, 3), "edit_fig6_script_jobs": edit_jobs, "targets": TARGETS,
            "meets": {"cold_build": cold <= TARGETS["cold_build_s"], "noop": noop <= TARGETS["noop_s"],
-                     "edit_runs_only_fig6": edit_jobs == ["fig6"]},
+                     "edit_runs_only_fig6_and_its_readers": set(edit_jobs) == {"fig6", "notebook", "site"}},
            "cores": os.cpu_count(), "python": sys.version.split()[0]}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")

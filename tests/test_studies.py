@@ -1,0 +1,59 @@
+"""Parameter studies: validation of the config entries, the sweep, the summary."""
+
+import pytest
+
+from grainbreak import artefacts, params, studies
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return params.load_config(artefacts.REPO + "/config/config.yaml")
+
+
+@pytest.mark.parametrize("entry, needle", [
+    ({"base": "fig5", "vary": {}}, "one or two parameters"),
+    ({"base": "nope", "vary": {"alpha": [2.0]}}, "base"),
+    ({"base": "fig5", "vary": {"alpha": {"lin": [3.0, 1.0, 5]}}}, "reversed"),
+    ({"base": "fig5", "vary": {"alpha": {"lin": [1.0, 1.0, 5]}}}, "reversed"),
+    ({"base": "fig5", "vary": {"alpha": {"log": [-1.0, 1.0, 5]}}}, "> 0"),
+    ({"base": "fig5", "vary": {"alpha": {"lin": [1.0, 2.0, 1]}}}, ">= 2"),
+    ({"base": "fig5", "vary": {"alpha": []}}, "empty"),
+    ({"base": "fig5", "vary": {"k9": [1.0]}}, "not a parameter"),
+    ({"base": "fig5", "vary": {"k1n": [-1.0]}}, "must be"),
+    ({"base": "fig5", "vary": {"theta_b_energy": ["bogus"]}}, "paper_38"),
+    ({"base": "fig5", "vary": {"alpha": [2.0]}, "route": "fast"}, "route"),
+    ({"base": "fig5", "vary": {"alpha": [2.0]}, "plot": "map"}, "two varied"),
+    ({"base": "fig5", "vary": {"alpha": [2.0], "beta": [1.0]}, "plot": "lines"}, "one varied"),
+    ({"base": "fig5", "vary": {"alpha": [2.0]}, "colour": "red"}, "unknown key"),
+    ({"base": "fig5", "vary": {"alpha": [2.0]}, "chunks": 0}, "chunks"),
+])
+def test_bad_study_is_refused_with_its_name(cfg, entry, needle):
+    with pytest.raises(studies.StudyError) as err:
+        studies.check_study("my_study", entry, cfg)
+    msg = str(err.value)
+    assert "my_study" in msg and needle in msg and "\n" not in msg
+
+
+def test_bad_study_refused_by_the_config_validation(cfg):
+    bad = {**cfg, "studies": {"x": {"base": "fig5", "vary": {"alpha": {"lin": [2.0, 1.0, 3]}}}}}
+    with pytest.raises(params.ParamError, match="studies.x"):
+        params.validate_config(bad)
+
+
+def test_sweep_and_chunks_cover_every_point_once(cfg):
+    st = studies.check_study("m", {"base": "fig5", "vary": {"alpha": {"lin": [1.0, 4.0, 7]},
+                                                             "beta": [0.5, 2.0]}, "chunks": 3}, cfg)
+    pts = studies.points(st)
+    assert len(pts) == 14
+    got = [p for i in range(3) for p in studies.chunk(st, i)]
+    assert got == pts
+
+
+def test_a_point_reproduces_the_closed_form(cfg):
+    from grainbreak import closedform
+
+    st = studies.check_study("s", {"base": "fig5", "vary": {"beta": [0.6]}}, cfg)
+    row, _ = studies.evaluate_point(cfg, st, {"beta": 0.6}, artefacts.derived_module())
+    ref = closedform.breakage(artefacts.derived_module(), params.resolve(cfg, "fig5", {"beta": 0.6}),
+                              params.resolve_choices(cfg))
+    assert row["Delta_b"] == ref.Delta_b and row["criterion"] == ref.criterion

@@ -1,0 +1,18 @@
+rule notebook:
+    """The narrative notebook paper/notebook.py, executed against the artefacts, and its HTML."""
+    input:
+        notebook="paper/notebook.py",
+        errata="results/errata/errata.json",
+        data=expand("results/data/{f}.json", f=["fig5", "fig6", "fig7"]),
+        figures=expand("results/figures/{f}.png", f=["fig5", "fig6", "fig7"]),
+        work_precision="results/benchmarks/work_precision.json",
+        work_precision_png="results/benchmarks/work_precision.png",
+    output:
+        ipynb="results/notebook/notebook.ipynb",
+        html="results/notebook/notebook.html",
+    log:
+        "results/logs/notebook.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/render_notebook.py"

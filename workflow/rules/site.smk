@@ -1,0 +1,19 @@
+rule site:
+    """One HTML page for the whole build, offline, linking every artefact."""
+    input:
+        figures=expand("results/figures/{f}.png", f=["fig5", "fig6", "fig7"]),
+        errata="results/errata/errata.json",
+        errata_html="results/errata/errata.html",
+        work_precision="results/benchmarks/work_precision.png",
+        study_png=expand("results/studies/{study}/figure.png", study=STUDIES),
+        study_summary=expand("results/studies/{study}/summary.json", study=STUDIES),
+        notebook="results/notebook/notebook.html",
+        code=f"{SRC}/report.py",
+    output:
+        "results/report.html",
+    log:
+        "results/logs/site.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/site.py"

@@ -1,0 +1,53 @@
+rule study_chunk:
+    """One chunk of a parameter study (its config entry is a param: editing it re-runs it)."""
+    input:
+        derived=rules.derive.output.code,
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=[
+                "studies",
+                "closedform",
+                "events",
+                "solver",
+                "homogenization",
+                "params",
+            ],
+        ),
+    output:
+        "results/studies/{study}/chunks/{chunk}.json",
+    log:
+        "results/logs/studies/{study}_{chunk}.log",
+    wildcard_constraints:
+        chunk=r"\d+",
+    conda:
+        "../envs/grainbreak.yaml"
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    params:
+        spec=lambda wildcards: config["studies"][wildcards.study],
+    script:
+        "../scripts/study_chunk.py"
+
+
+rule study_merge:
+    """A study's data, summary and figure."""
+    input:
+        chunks=study_chunks,
+        code=expand(f"{SRC}/{{m}}.py", m=["studies", "figures"]),
+    output:
+        csv="results/studies/{study}/data.csv",
+        summary="results/studies/{study}/summary.json",
+        pdf="results/studies/{study}/figure.pdf",
+        png="results/studies/{study}/figure.png",
+    log:
+        "results/logs/studies/{study}_merge.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        spec=lambda wildcards: config["studies"][wildcards.study],
+    script:
+        "../scripts/study_merge.py"

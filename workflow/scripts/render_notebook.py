@@ -1,0 +1,44 @@
+"""Rule notebook: execute paper/notebook.py (jupytext percent format) against the pipeline's
+artefacts and write the executed notebook and a self-contained HTML rendering of it."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+import os
+
+import jupytext
+import nbformat
+from nbclient import NotebookClient
+from nbconvert import HTMLExporter
+
+root = os.path.abspath(snakemake.scriptdir + "/../..")
+# the results folder is the one the artefacts live in (results/errata/errata.json -> results)
+results = os.path.dirname(os.path.dirname(os.path.abspath(snakemake.input.errata)))
+nb = jupytext.read(snakemake.input.notebook)
+nb.metadata.pop("jupytext", None)  # the pairing belongs to paper/notebook.py, not to the output
+for i, cell in enumerate(nb.cells):  # nbformat draws random cell ids; number them instead
+    cell.id = f"cell-{i:02d}"
+
+os.environ["GRAINBREAK_RESULTS"] = results  # inherited by the kernel
+client = NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": root}})
+client.execute()
+
+# Deterministic output: no execution timestamps, no kernel versions, execution counts 1..n.
+for i, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
+    cell.metadata.pop("execution", None)
+    cell.execution_count = i + 1
+    for out in cell.get("outputs", []):
+        if "execution_count" in out:
+            out["execution_count"] = i + 1
+nb.metadata.pop("widgets", None)
+nb.metadata.get("language_info", {}).pop("version", None)
+
+with open(snakemake.output.ipynb, "w") as fh:
+    nbformat.write(nb, fh)
+
+exporter = HTMLExporter(template_name="lab", embed_images=True, exclude_input_prompt=True,
+                        exclude_output_prompt=True)
+body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": "grainbreak notebook"}})
+with open(snakemake.output.html, "w") as fh:
+    fh.write(body)

@@ -1,0 +1,21 @@
+"""Rule study_chunk: evaluate one chunk of a parameter study (no sympy)."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+import json
+
+from grainbreak import codegen, studies
+
+cfg = snakemake.config
+study = studies.check_study(snakemake.wildcards.study, cfg["studies"][snakemake.wildcards.study], cfg)
+mod = codegen.load_module(snakemake.input.derived, "derived_cf")
+rows, curves = [], []
+for point in studies.chunk(study, int(snakemake.wildcards.chunk)):
+    row, curve = studies.evaluate_point(cfg, study, point, mod)
+    rows.append(row)
+    curves.append(curve)
+with open(snakemake.output[0], "w") as fh:
+    json.dump({"rows": rows, "curves": curves}, fh, indent=1, sort_keys=True, default=float)
+    fh.write("\n")

@@ -1,0 +1,31 @@
+"""Rule study_merge: a study's chunks -> data.csv, summary.json, figure.{pdf,png}."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+import csv
+import json
+
+from grainbreak import studies
+from grainbreak.figures import plot_study
+
+cfg = snakemake.config
+name = snakemake.wildcards.study
+study = studies.check_study(name, cfg["studies"][name], cfg)
+rows, curves = [], []
+for path in snakemake.input.chunks:
+    part = json.load(open(path))
+    rows += part["rows"]
+    curves += part["curves"]
+cols = list(rows[0])
+with open(snakemake.output.csv, "w", newline="") as fh:
+    w = csv.DictWriter(fh, fieldnames=cols)
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (f"{v:.17g}" if isinstance(v, float) else v) for k, v in r.items()})
+summary = studies.summarize(name, study, rows)
+with open(snakemake.output.summary, "w") as fh:
+    json.dump(summary, fh, indent=1, sort_keys=True, default=float)
+    fh.write("\n")
+plot_study(name, study, rows, curves, snakemake.output.pdf, snakemake.output.png)
