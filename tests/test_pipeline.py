@@ -215,10 +215,11 @@ def test_adding_a_study_runs_only_its_jobs(built):
     path = work / "config/config.yaml"
     original = path.read_text()
     try:
-        path.write_text(original + "  my_beta_scan:\n    base: fig5\n    vary: {beta: {log: [0.5, 4.0, 5]}}\n")
+        path.write_text(original + "  my_beta_scan:\n    base: fig5\n    vary: {beta: {log: [0.5, 4.0, 5]}}\n"
+                        "    chunks: 1\n")
         dry = snakemake(work, "-j2", "-n")
         assert dry.returncode == 0, dry.output[-3000:]
-        assert set(job_stats(dry.output)) - {"all"} == STUDY_JOBS | {"site"}, job_stats(dry.output)
+        assert set(job_stats(dry.output)) - {"all"} == {"study_merge", "site"}, job_stats(dry.output)
         assert "results/studies/my_beta_scan/figure.pdf" in dry.output
     finally:
         path.write_text(original)

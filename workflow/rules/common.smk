@@ -31,6 +31,9 @@ STUDIES = sorted((config.get("studies") or {}).keys())
 
 
 def study_chunks(wildcards):
-    """The chunk files of one parameter study (config studies.<name>.chunks)."""
+    """The chunk files of one parameter study (config studies.<name>.chunks); none for a study of
+    one chunk, which the merge job evaluates itself (one job instead of two)."""
     n = config["studies"][wildcards.study].get("chunks", 1)
+    if n == 1:
+        return []
     return [f"results/studies/{wildcards.study}/chunks/{i}.json" for i in range(n)]

@@ -34,7 +34,19 @@ rule study_merge:
     """A study's data, summary and figure."""
     input:
         chunks=study_chunks,
-        code=expand(f"{SRC}/{{m}}.py", m=["studies", "figures"]),
+        derived=rules.derive.output.code,
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=[
+                "studies",
+                "figures",
+                "closedform",
+                "events",
+                "solver",
+                "homogenization",
+                "params",
+            ],
+        ),
     output:
         csv="results/studies/{study}/data.csv",
         summary="results/studies/{study}/summary.json",

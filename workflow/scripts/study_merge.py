@@ -14,10 +14,19 @@ cfg = snakemake.config
 name = snakemake.wildcards.study
 study = studies.check_study(name, cfg["studies"][name], cfg)
 rows, curves = [], []
-for path in snakemake.input.chunks:
-    part = json.load(open(path))
-    rows += part["rows"]
-    curves += part["curves"]
+if snakemake.input.chunks:
+    for path in snakemake.input.chunks:
+        part = json.load(open(path))
+        rows += part["rows"]
+        curves += part["curves"]
+else:  # a study of one chunk: evaluate it here
+    from grainbreak import codegen
+
+    mod = codegen.load_module(snakemake.input.derived, "derived_cf")
+    for point in studies.points(study):
+        row, curve = studies.evaluate_point(cfg, study, point, mod)
+        rows.append(row)
+        curves.append(curve)
 cols = list(rows[0])
 with open(snakemake.output.csv, "w", newline="") as fh:
     w = csv.DictWriter(fh, fieldnames=cols)
