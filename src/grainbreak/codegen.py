@@ -36,18 +36,9 @@ def generate(json_path, py_path, names=None, key=""):
         f"INPUTS_KEY = {key!r}  # grainbreak.artefacts.inputs_key of what produced it",
         "",
     ]
-    table = []
-    for name in sorted(names or exprs):
-        expr = exprs[name]
-        args = sorted(str(s) for s in expr.free_symbols)
-        reps, (reduced,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations="basic")
-        lines.append(f"def {name}({', '.join(args)}):")
-        lines.append(f'    """{meta[name]["meaning"]} (eq. {meta[name]["eq"]})."""')
-        for sym, sub in reps:
-            lines.append(f"    {sym} = {printer.doprint(sub)}")
-        lines.append(f"    return {printer.doprint(reduced)}" + (" + 0 * numpy.float64(0)" if not args else ""))
-        lines.append("")
-        table.append(f"    {name!r}: ({name}, {tuple(args)!r}),")
+    fn_lines, table = emit_functions(exprs, meta, printer, names,
+                                     lambda code, args: code + ("" if args else " + 0 * numpy.float64(0)"))
+    lines += fn_lines
     groups = []
     for gname, members in GROUPS.items():
         if not all(m in exprs for m in members):
@@ -72,6 +63,26 @@ def generate(json_path, py_path, names=None, key=""):
     lines.append("")
     with open(py_path, "w") as fh:
         fh.write("\n".join(lines))
+
+
+def emit_functions(exprs, meta, printer, names=None, wrap=lambda code, args: code):
+    """`def NAME(args): ...` for each expression (after common-subexpression elimination), and the rows
+    of the FUNCTIONS table; `wrap(code, args)` decorates the returned expression (e.g. mpmath.mpf)."""
+    import sympy as sp
+
+    lines, table = [], []
+    for name in sorted(names or exprs):
+        expr = exprs[name]
+        args = sorted(str(s) for s in expr.free_symbols)
+        reps, (reduced,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations="basic")
+        lines.append(f"def {name}({', '.join(args)}):")
+        lines.append(f'    """{meta[name]["meaning"]} (eq. {meta[name]["eq"]})."""')
+        for sym, sub in reps:
+            lines.append(f"    {sym} = {printer.doprint(sub)}")
+        lines.append(f"    return {wrap(printer.doprint(reduced), args)}")
+        lines.append("")
+        table.append(f"    {name!r}: ({name}, {tuple(args)!r}),")
+    return lines, table
 
 
 def load_module(py_path, name="grainbreak_generated"):

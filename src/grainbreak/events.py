@@ -78,18 +78,9 @@ class EventPath:
         return fp[j - 1] + w * (fp[j] - fp[j - 1])
 
     def to_dict(self):
-        def conv(x):
-            if isinstance(x, np.ndarray):
-                return x.tolist()
-            if isinstance(x, dict):
-                return {k: conv(v) for k, v in x.items()}
-            if isinstance(x, (list, tuple)):
-                return [conv(v) for v in x]
-            if isinstance(x, np.generic):
-                return x.item()
-            return x
+        from .solver import jsonable
 
-        return {k: conv(getattr(self, k)) for k in self.__dataclass_fields__}
+        return {k: jsonable(getattr(self, k)) for k in self.__dataclass_fields__}
 
 
 _GEOMETRY = {}

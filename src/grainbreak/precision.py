@@ -39,9 +39,9 @@ def _digest(json_path):
 
 def generate_mp(json_path, py_path, names=None):
     """Write the mpmath module for the artefact's quantities to py_path (needs sympy)."""
-    import sympy as sp
     from sympy.printing.pycode import MpmathPrinter
 
+    from .codegen import emit_functions
     from .derivation import load
 
     exprs = load(json_path)
@@ -59,18 +59,8 @@ def generate_mp(json_path, py_path, names=None):
         f"SOURCE_SHA256 = {digest!r}",
         "",
     ]
-    table = []
-    for name in sorted(names or exprs):
-        expr = exprs[name]
-        args = sorted(str(s) for s in expr.free_symbols)
-        reps, (reduced,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations="basic")
-        lines.append(f"def {name}({', '.join(args)}):")
-        lines.append(f'    """{meta[name]["meaning"]} (eq. {meta[name]["eq"]})."""')
-        for sym, sub in reps:
-            lines.append(f"    {sym} = {printer.doprint(sub)}")
-        lines.append(f"    return mpmath.mpf({printer.doprint(reduced)})")
-        lines.append("")
-        table.append(f"    {name!r}: ({name}, {tuple(args)!r}),")
+    fn_lines, table = emit_functions(exprs, meta, printer, names, lambda code, args: f"mpmath.mpf({code})")
+    lines += fn_lines
     lines += ["FUNCTIONS = {", *table, "}", ""]
     os.makedirs(os.path.dirname(os.path.abspath(py_path)), exist_ok=True)
     tmp = f"{py_path}.{os.getpid()}.tmp"

@@ -114,6 +114,19 @@ MAXIT = 100
 NONMONO = 10         # non-monotone Newton steps allowed per solve
 
 
+def jsonable(x):
+    """numpy arrays and scalars, nested in dicts, lists and tuples, as plain Python for JSON."""
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, np.generic):
+        return x.item()
+    return x
+
+
 class SolverError(RuntimeError):
     """Non-convergence, singular tangent or non-finite iterate: step, contact(s) and reason."""
 
@@ -206,18 +219,7 @@ class Curve:
         return [n for n, f in zip(self.contacts, getattr(self, flag)[i]) if f]
 
     def to_dict(self):
-        def conv(x):
-            if isinstance(x, np.ndarray):
-                return x.tolist()
-            if isinstance(x, dict):
-                return {k: conv(v) for k, v in x.items()}
-            if isinstance(x, (list, tuple)):
-                return [conv(v) for v in x]
-            if isinstance(x, np.generic):
-                return x.item()
-            return x
-
-        return {k: conv(getattr(self, k)) for k in self.__dataclass_fields__}
+        return {k: jsonable(getattr(self, k)) for k in self.__dataclass_fields__}
 
 
 @dataclass
