@@ -7,8 +7,6 @@ now flags it -- and, where it proposes a correction, that the correction restore
 
 import copy
 import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest

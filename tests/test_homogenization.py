@@ -1,6 +1,5 @@
 """Sec. 3 along both routes: consistency, the printed (56), scaling, bad choices."""
 
-import numpy as np
 import pytest
 import sympy as sp
 

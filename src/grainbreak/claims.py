@@ -15,7 +15,6 @@ from .closedform import evaluate
 
 ALPHAS = np.round(np.geomspace(1.05, 10.0, 40), 6)
 BETAS = np.round(np.geomspace(0.2, 5.0, 40), 6)
-CHOICES_DEFAULT = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
 
 
 def _p(base, alpha, beta, k2s, kL_ratio):

@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field
 
-CRITERIA = ("tension", "shear", "moment")
 STIFF = ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL")
 
 

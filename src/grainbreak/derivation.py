@@ -126,7 +126,7 @@ def derive() -> Derivation:
     K1e = out.add("K1e", sp.factor(sp.cancel(sol[u] / Delta)), "u / Delta in the elastic stage", "35")
     K2e = out.add("K2e", sp.factor(sp.cancel(sol[v] / Delta)), "v / Delta in the elastic stage", "35")
     F_uv = out.add("F_uv", sp.expand(sp.diff(psi_pre, Delta)), "F as a function of u, v, Delta", "34")
-    k_pre = out.add("k_pre", sp.factor(sp.cancel(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta)),
+    out.add("k_pre", sp.factor(sp.cancel(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta)),
                     "secant stiffness F / Delta of the elastic stage", "34")
     lin = {u: K1e * Delta, v: K2e * Delta}
     for c in CONTACTS:
@@ -147,7 +147,7 @@ def derive() -> Derivation:
                 "2.4(1)")
 
     # --- breakage displacement per criterion (Sec. 2.2 criteria, (36)-(37)) ------------
-    C_N, C_S, M_C = S("C_N"), S("C_S"), S("M_C")
+    C_N, C_S = S("C_N"), S("C_S")
     k1n, k1s = S("k1n"), S("k1s")
     out.add("Delta_b_tension", sp.factor(C_N / (k1n * out["rn_32"])),
             "signed Delta at which F^n(3-2) = C_N (reachable only if negative)", "36")

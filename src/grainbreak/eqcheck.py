@@ -13,7 +13,6 @@ swapped symbol or index) that makes it hold, and confirms the corrected form exa
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -257,9 +256,9 @@ def _kinematics_19(ctx):
 
 def _ctx_2_3(ctx):
     subs = {S("t_x"): S("n_y"), S("t_y"): -S("n_x")}
-    for field, name in (("u_a", "ua"), ("u_b", "ub"), ("du", "du")):
+    for fld, name in (("u_a", "ua"), ("u_b", "ub"), ("du", "du")):
         for k, axis in ((1, "x"), (2, "y")):
-            subs[sp.Symbol(f"{field}{k}", real=True)] = S(f"{name}_{axis}" if field != "du" else f"du_{axis}")
+            subs[sp.Symbol(f"{fld}{k}", real=True)] = S(f"{name}_{axis}" if fld != "du" else f"du_{axis}")
     return {"n": (S("n_x"), S("n_y")), "t": (S("n_y"), -S("n_x")), "subs": subs}
 
 

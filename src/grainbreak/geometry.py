@@ -19,11 +19,6 @@ SQRT3 = 3 ** 0.5
 #: discs 5 and 6 at the height of 3 and 2 (Sec. 2.1).
 DISC_CENTRES = {1: (0, -1), 2: (1, 0), 3: (-1, 0), 4: (0, 1), 5: (-3, 0), 6: (3, 0)}
 
-#: Discs whose centres carry unknown displacements (disc 1 fixed, disc 4 prescribed in y and fixed
-#: in x, discs 5 and 6 are the lateral supports) -- boundary conditions 1-3 of Sec. 2.1.
-FREE_TRANSLATION = (2, 3)
-#: Discs free to rotate (boundary condition 3: all but the lateral discs 5 and 6).
-FREE_ROTATION = (1, 2, 3, 4)
 
 
 @dataclass(frozen=True)

@@ -79,13 +79,12 @@ import numpy as np
 from . import contact as cl
 from .geometry import CONTACTS, CONTACT_NAMES
 from .params import check_value
-from .symbols import MODEL_PARAMETERS, STIFFNESSES
+from .symbols import MODEL_PARAMETERS
 
 __all__ = ["solve", "Curve", "SolverError", "STIFFNESS", "PARAMETERS", "Q_NAMES"]
 
 #: The 14 model parameters the solver needs (params.MODEL_PARAMETERS / symbols).
 PARAMETERS = MODEL_PARAMETERS
-STIFFNESS_KEYS = STIFFNESSES
 
 #: Which stiffnesses each kind of contact uses before ('pre') / after ('post') breakage: the table of
 #: derivation.stiffness (Sec. 2.2 (1)-(4)), restated without sympy; tests/test_solver.py checks that

@@ -126,14 +126,8 @@ def evaluate_point(cfg, study, point, derived_mod):
 
     over = {k: v for k, v in point.items() if k not in CHOICES}
     ch_over = {k: v for k, v in point.items() if k in CHOICES}
-    cfg2 = cfg
-    if "kL_over_k2s" in over:  # the choice key, given per point
-        cfg2 = {**cfg, "choices": {**cfg["choices"], "kL_over_k2s": over["kL_over_k2s"]}}
-    for k in ("mu_m", "muL_sigmaL"):
-        if k in over:
-            cfg2 = {**cfg2, "choices": {**cfg2["choices"], k: over[k]}}
-    p = resolve(cfg2, study["base"], {k: v for k, v in over.items() if k != "kL_over_k2s"})
-    choices = resolve_choices(cfg2, ch_over)
+    p = resolve(cfg, study["base"], over)  # resolve takes kL_over_k2s, mu_m, muL_sigmaL overrides too
+    choices = resolve_choices(cfg, ch_over)
     cf = breakage(derived_mod, p, choices)
     row = {**{k: v for k, v in point.items()}, "status": cf.status}
     curve = None
