@@ -13,6 +13,7 @@ include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
+include: "workflow/rules/crosscheck.smk"
 
 
 rule all:

@@ -65,6 +65,21 @@ sec3:
   tangential_from: "4-3" # (54) (contact 4-3), (55) (contact 1-3) or their mean gives eps2^pt - eps1^pt
   eps1_sign: literal # (44) as printed, or expansion_positive (lateral expansion counted positive)
 
+# The optional cross-check against LAMMPS (`snakemake -j2 crosscheck`, `grainbreak crosscheck`):
+# docs/crosscheck.md gives the map of our parameters onto LAMMPS's.
+crosscheck:
+  parameter_set: fig5
+  dmax_over_delta_b: 1.6 # final push as a multiple of the solver's Delta_b
+  loading_steps: 400000 # LAMMPS time steps from 0 to dmax (quasi-static: ~4500 shortest periods)
+  checks: 400 # increments after which the paper's criteria are checked (and the state recorded)
+  relax_steps: 20000 # time steps at fixed Delta after the bonds are deleted (F after breakage)
+  timestep_fraction: 0.025 # dt as a fraction of the shortest period 2 pi sqrt(m / k_max)
+  cundall_damping: 0.7 # fix damping/cundall: non-viscous, vanishes at equilibrium
+  density: 2650.0 # kg/m^3 (quartz); the mass only sets the time scale
+  solver_steps: 400
+  rate_check: true # repeat at half the loading rate: how quasi-static the run is
+  scaling_factor: 10.0 # repeat with every stiffness x 10: a geometric difference shrinks 10 x
+
 # Benchmarks (results/benchmarks/): the stress test's size in the default build (a larger run:
 # raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample.
 benchmarks:

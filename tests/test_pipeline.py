@@ -271,3 +271,19 @@ def test_bad_config_rejected_before_any_job(built, mutate):
     assert rule_lines(r.output) == set(), "a job was started"
     assert "Finished job" not in r.output and "jobid:" not in r.output
     assert tree_state(work / "results") == before, "results/ changed"
+
+
+def test_crosscheck_target_builds_only_the_crosscheck(built):
+    """`snakemake -j2 crosscheck` is optional (not in `all`) and builds JSON and figure only."""
+    work, r = built
+    assert not (work / "results/crosscheck").exists()  # the default build leaves it out
+    x = snakemake(work, "-j2", "crosscheck")
+    assert x.returncode == 0, x.output[-5000:]
+    assert set(job_stats(x.output)) == {"crosscheck_lammps", "crosscheck_figure", "crosscheck"}, job_stats(x.output)
+    rec = json.loads((work / "results/crosscheck/lammps.json").read_text())
+    c = rec["comparison"]
+    assert c["breakage_both"] and abs(c["Delta_b_rel"]) < 1e-3 and abs(c["F_after_rel"]) < 2e-3
+    assert rec["speed_ratio"]["lammps_over_solver"] > 0
+    assert (work / "results/crosscheck/lammps.png").read_bytes().startswith(b"\x89PNG")
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n", "crosscheck").output
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output  # `all` is not affected

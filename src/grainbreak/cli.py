@@ -5,6 +5,8 @@
                         [--solver closed|incremental] [--rotations free|locked] [--steps N]
     grainbreak curve    [--solver closed|incremental] [--rotations free|locked] [--steps N]
                         [--dmax D] [--json|--csv]  (and the parameter options above)
+    grainbreak crosscheck [--quick] [--setting NAME=VALUE ...] [--out FILE] [--json]
+                        (and --config --parameter-set --params --set): LAMMPS against the solver
 
 Defaults: the Fig. 5 parameter set of config/config.yaml.  Bad input: one line on stderr naming
 the key and what is allowed, exit code 2, before anything is computed.
@@ -228,6 +230,95 @@ def cmd_curve(args):
     return 0
 
 
+QUICK = {"loading_steps": 40000, "checks": 100, "relax_steps": 5000, "rate_check": False,
+         "scaling_factor": 0.0, "solver_steps": 100}
+
+
+def _setting_value(text):
+    low = text.lower()
+    if low in ("true", "yes", "on"):
+        return True
+    if low in ("false", "no", "off"):
+        return False
+    for conv in (int, float):
+        try:
+            return conv(text)
+        except ValueError:
+            pass
+    return text
+
+
+def cmd_crosscheck(args):
+    from . import crosscheck as X
+
+    cfg = P.load_config(args.config)
+    sec = dict(cfg.get("crosscheck") or {})
+    if args.quick:
+        sec.update(QUICK)
+    sec.update({k: _setting_value(v) for k, v in parse_assignments(args.setting, "--setting").items()})
+    if args.parameter_set is not None:
+        sec["parameter_set"] = args.parameter_set
+    try:
+        settings = X.check_settings(dict(cfg, crosscheck=sec), "--setting")
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    overrides = {}
+    if args.params:
+        overrides.update(load_params_file(args.params))
+    from_set = parse_assignments(args.set, "--set")
+    overrides.update(from_set)
+    for k, v in list(overrides.items()):
+        overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params")
+    p = P.resolve(cfg, settings["parameter_set"], overrides)
+    if args.out:
+        d = os.path.dirname(os.path.abspath(args.out))
+        if not os.path.isdir(d):
+            raise InputError(f"--out {args.out}: directory {d} does not exist")
+    try:
+        rec = X.crosscheck(p, settings)
+    except X.CrosscheckUnavailable as exc:
+        print(f"grainbreak: LAMMPS not available: {exc}", file=sys.stderr)
+        return 4
+    except X.CrosscheckError as exc:
+        raise FloatingPointError(str(exc)) from None
+    if args.out:
+        tmp = args.out + ".tmp"
+        with open(tmp, "w") as fh:
+            json.dump(rec, fh, indent=1, sort_keys=True)
+            fh.write("\n")
+        os.replace(tmp, args.out)
+    if args.json:
+        print(json.dumps({k: rec[k] for k in ("comparison", "lammps", "solver", "wall_time_s", "speed_ratio",
+                                              "rate_sensitivity", "scaling", "lammps_version")},
+                         sort_keys=True, default=str))
+        return 0
+    c, lb, sb = rec["comparison"], rec["lammps"]["breakage"], rec["solver"]["breakage"]
+    print(f"LAMMPS {rec['lammps_version']} against grainbreak.solver ({', '.join(f'{k}={v}' for k, v in rec['solver_options'].items())})")
+    print(f"{'':26}{'LAMMPS':>14}{'solver':>14}{'rel. diff':>12}")
+    print(f"{'K as Delta -> 0 (N/m)':26}{c['K_lammps_small_delta']:14.6g}{c['K_solver']:14.6g}{c['K_rel']:12.2e}")
+    if lb and sb:
+        for k, unit, f in (("Delta_b", "um", 1e6), ("F_b", "N", 1), ("F_after", "N", 1)):
+            print(f"{k + ' (' + unit + ')':26}{lb[k] * f:14.6g}{sb[k] * f:14.6g}{c[k + '_rel']:12.2e}")
+        print(f"{'criterion':26}{lb['criterion'] + ' ' + lb['contact']:>14}{sb['criterion'] + ' ' + sb['contact']:>14}")
+        if "post_rel_rms" in c:
+            print(f"{'after breakage, rms':26}{'':28}{c['post_rel_rms']:12.2e}")
+    else:
+        print(f"breakage: LAMMPS {'yes' if lb else 'no'}, solver {'yes' if sb else 'no'}")
+    print(f"geometric estimate 0.1 Delta_b/R = {c['geometric_estimate_at_breakage']:.2e}")
+    w = rec["wall_time_s"]
+    print(f"wall time: LAMMPS {w['lammps']:.3f} s, solver {w['solver_fixed_step']:.4f} s "
+          f"({rec['speed_ratio']['lammps_over_solver']:.1f} x), event path {w['solver_event_path'] * 1e3:.2f} ms "
+          f"({rec['speed_ratio']['lammps_over_event_path']:.0f} x)")
+    return 0
+
+
+def _params_options(sp):
+    sp.add_argument("--config", default=None, help="configuration file (default: config/config.yaml)")
+    sp.add_argument("--params", metavar="FILE", help="YAML mapping NAME: VALUE applied over the set")
+    sp.add_argument("--set", action="append", metavar="NAME=VALUE",
+                    help="a model symbol or alpha, beta, kL_over_k2s; repeatable")
+
+
 def _common(sp):
     sp.add_argument("--config", default=None, help="configuration file (default: config/config.yaml)")
     sp.add_argument("--parameter-set", default="fig5", help="parameter set of the config (default: fig5)")
@@ -258,6 +349,16 @@ def build_parser():
     _common(c)
     c.add_argument("--csv", action="store_true", help="CSV on stdout")
     c.set_defaults(func=cmd_curve)
+    x = sub.add_parser("crosscheck", help="the assembly in LAMMPS against the solver (needs the lammps wheel)")
+    _params_options(x)
+    x.add_argument("--parameter-set", default=None, help="parameter set (default: crosscheck.parameter_set)")
+    x.add_argument("--setting", action="append", metavar="NAME=VALUE",
+                   help="a key of the config's crosscheck section, e.g. loading_steps=100000; repeatable")
+    x.add_argument("--quick", action="store_true",
+                   help="few increments, no rate and scaling repeats (" + ", ".join(f"{k}={v}" for k, v in QUICK.items()) + ")")
+    x.add_argument("--out", metavar="FILE", help="write the full record (as results/crosscheck/lammps.json)")
+    x.add_argument("--json", action="store_true", help="machine-readable summary on stdout")
+    x.set_defaults(func=cmd_crosscheck)
     return ap
 
 

@@ -265,3 +265,54 @@ def plot_study(name, study, rows, curves, pdf_path, png_path):
     fig.savefig(pdf_path, **meta["pdf"])
     fig.savefig(png_path, dpi=130, **meta["png"])
     plt.close(fig)
+
+
+def plot_crosscheck(rec, pdf_path, png_path):
+    """The LAMMPS cross-check: F(Delta) of both, and their difference against 0.1 Delta/R."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    R = rec["parameters"]["R"]
+    lc = rec["lammps_curve"]
+    sc = np.array(rec["solver_curve"])
+    lb = rec["lammps"]["breakage"]
+    Fb = lb["F_b"] if lb else float(np.max(sc[:, 1]))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+    ax.plot(sc[:, 0] * 1e6, sc[:, 1], color="C0", lw=2.2, label="grainbreak solver (free rotations)")
+    Dl = np.array([q[0] for q in lc])
+    Fl = np.array([q[1] for q in lc])
+    ax.plot(Dl * 1e6, Fl, color="C3", lw=1.0, ls="--", marker=".", ms=2.5, label=f"LAMMPS {rec['lammps_version']}")
+    ax.set_xlabel("Δ, downward displacement of disc 4 (µm)")
+    ax.set_ylabel("F, force on disc 4 (N)")
+    ax.set_xlim(0, rec["dmax"] * 1e6)
+    ax.set_ylim(bottom=0)
+    c = rec["comparison"]
+    txt = (f"K (Δ→0): {c['K_rel']:+.1e}   Δ_b: {c.get('Delta_b_rel', float('nan')):+.1e}\n"
+           f"F_b: {c.get('F_b_rel', float('nan')):+.1e}   F after: {c.get('F_after_rel', float('nan')):+.1e}\n"
+           f"post-breakage rms: {c.get('post_rel_rms', float('nan')):.1e}   (LAMMPS − solver) / solver")
+    ax.text(0.02, 0.97, txt, transform=ax.transAxes, va="top", fontsize=7, family="monospace")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("Six-disc assembly: LAMMPS (bpm/rotational + granular) vs solver", fontsize=9)
+    pre = c["pre_curve"]
+    bx.plot(np.array(pre["Delta"]) / R * 1e3, pre["rel"], color="C3", lw=1.2, label="before breakage: secant K")
+    if "post_curve" in c:
+        post = c["post_curve"]
+        bx.plot(np.array(post["Delta"]) / R * 1e3, post["rel"], color="C2", lw=1.2, label="after breakage: F")
+    x = np.linspace(0, rec["dmax"] / R, 50)
+    bx.plot(x * 1e3, -0.1 * x, color="k", lw=0.8, ls=":", label="∓0.1 Δ/R (finite-displacement geometry)")
+    bx.plot(x * 1e3, 0.1 * x, color="k", lw=0.8, ls=":")
+    bx.set_xlabel("Δ/R (×10⁻³)")
+    bx.set_ylabel("(LAMMPS − solver) / solver")
+    lo = max(abs(v) for v in pre["rel"][len(pre["rel"]) // 10:] + [0.1 * rec["dmax"] / R]) * 2
+    bx.set_ylim(-lo, lo)
+    bx.axhline(0, color="0.7", lw=0.6)
+    bx.legend(fontsize=7, loc="lower left")
+    bx.set_title("Relative difference (the first increments: start-up transient)", fontsize=9)
+    fig.tight_layout()
+    meta = _reproducible(fig)
+    fig.savefig(pdf_path, **meta["pdf"])
+    fig.savefig(png_path, dpi=150, **meta["png"])
+    plt.close(fig)

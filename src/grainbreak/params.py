@@ -148,7 +148,8 @@ def validate_config(cfg, where="config"):
     """Everything the pipeline needs, checked with one-line messages (the JSON schema runs too)."""
     if not isinstance(cfg, dict):
         raise ParamError(f"{where}: top level must be a mapping")
-    known = {"paper_constants", "choices", "parameter_sets", "figures", "solver", "sec3", "benchmarks", "studies"}
+    known = {"paper_constants", "choices", "parameter_sets", "figures", "solver", "sec3", "benchmarks", "studies",
+             "crosscheck"}
     for k in cfg:
         if k not in known:
             raise ParamError(f"{where}: unknown key {k!r}; allowed: {', '.join(sorted(known))}")
@@ -209,12 +210,14 @@ def validate_config(cfg, where="config"):
             raise ParamError(f"{where}: benchmarks.{k}: unknown key; allowed: stress_test_n seed throughput_n")
         if isinstance(v, bool) or not isinstance(v, int) or v < lo:
             raise ParamError(f"{where}: benchmarks.{k} = {v!r}: must be a whole number >= {lo}")
+    from .crosscheck import check_settings
     from .homogenization import check_sec3
     from .studies import check_studies
 
     try:
         check_sec3(cfg.get("sec3") or {}, f"{where}: sec3")
         check_studies(cfg, where)
+        check_settings(cfg, where)
     except ValueError as exc:
         raise ParamError(str(exc)) from None
     return cfg

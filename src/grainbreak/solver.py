@@ -29,10 +29,13 @@ crossing is located inside the step by regula falsi on the criterion functions F
 response is then linear in Delta), safeguarded by bisection, each trial re-solved from the state at
 the start of the step.  At that same Delta the laws are switched and the assembly re-equilibrated:
 
-    history convention: the new (broken) contact's springs start from the current relative
-    displacements, i.e. s^p = w^p = 0 at breakage and F^n = k2n (du)^n, F^s = k2s (du)^s,
-    M = k2m R^2 dw (capped) -- (14)-(17) as printed, with (du) measured from the reference
-    configuration, not from the configuration at breakage.
+    history convention (`broken_history`): "reference" (default) -- s^p = w^p = 0 at breakage, so
+    F^n = k2n (du)^n, F^s = k2s (du)^s, M = k2m R^2 dw (capped), (14)-(17) as printed with (du)
+    measured from the reference configuration; "breakage" -- the new tangential and rolling springs
+    start unstretched at breakage (s^p, w^p set to the relative displacement and rotation there), as
+    a DEM code does when a bond is deleted and a fresh contact is created (grainbreak.crosscheck:
+    LAMMPS).  The normal spring is measured from the reference configuration in both (the discs
+    touch there), and the reset releases the bonds' shear and rolling energy into E_rel, not into D.
 
 `broken_tension`: "spring" = (14) as printed, a broken contact carries tension k2n (du)^n (and, having
 no compression, no shear and no moment under the caps); "none" = a broken contact in tension
@@ -102,6 +105,7 @@ Q_NAMES = {"locked": ("ux2", "uy2", "ux3", "uy3"),
            "free": ("ux2", "uy2", "ux3", "uy3", "w1", "w2", "w3", "w4")}
 ROTATIONS = ("free", "locked")
 BROKEN_TENSION = ("spring", "none")
+BROKEN_HISTORY = ("reference", "breakage")
 BONDS = tuple(i for i, c in enumerate(CONTACTS) if c.kind == "bond")
 NC = len(CONTACTS)
 
@@ -186,6 +190,7 @@ class Curve:
 
     rotations: str
     broken_tension: str
+    broken_history: str
     params: dict
     q_names: tuple
     contacts: tuple
@@ -561,12 +566,14 @@ def _zero_state(nq):
 
 
 def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
-          broken_tension: str = "spring") -> Curve:
+          broken_tension: str = "spring", broken_history: str = "reference") -> Curve:
     """Push disc 4 down from Delta = 0 to -dmax in `steps` equal steps; see the module docstring.
 
     p: the 14 model parameters (params.resolve).  Raises ValueError (naming the key) on bad input and
     SolverError on a singular tangent or non-convergence."""
     p, dmax, steps = _validate(p, dmax, steps, rotations, broken_tension)
+    if broken_history not in BROKEN_HISTORY:
+        raise ValueError(f"broken_history = {broken_history!r}: must be one of {', '.join(BROKEN_HISTORY)}")
     asm = _Assembly(p, rotations, broken_tension)
     st0 = _zero_state(asm.nq)
     points = [st0]
@@ -586,12 +593,14 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
             stb, gb, labels = asm.locate(st0, st1)
             met = [labels[i] for i in np.argsort(-gb) if gb[i] >= -1e-9]
             j = int(np.flatnonzero(gb >= gb.max() - 1e-9)[0])  # ties (4-3 / 4-2 by symmetry): first
-            # switch the bonds to the post-breakage laws at the same Delta: new springs from the current
-            # relative displacements (s^p = w^p = 0 for the broken bonds)
+            # switch the bonds to the post-breakage laws at the same Delta (broken_history: springs from
+            # the reference configuration, s^p = w^p = 0, or unstretched at breakage)
             base = _State(stb.Delta, stb.q, stb.g, stb.f, stb.sp.copy(), stb.wp.copy(), True,
                           stb.sliding, stb.rolling, stb.open, stb.capped_lateral)
             for i in BONDS:
-                base.sp[i] = base.wp[i] = 0.0
+                fresh = broken_history == "breakage"
+                base.sp[i] = stb.g[i, 1] if fresh else 0.0
+                base.wp[i] = stb.g[i, 2] if fresh else 0.0
             sta = asm.equilibrate_robust(base, stb.Delta, stb.q, True)
             points += [stb, sta]
             kinds += ["before", "after"]
@@ -601,7 +610,8 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
                         "step": k, "index_before": len(points) - 2, "index_after": len(points) - 1,
                         "sliding_after": [CONTACT_NAMES[i] for i in range(NC) if sta.sliding[i]],
                         "rolling_after": [CONTACT_NAMES[i] for i in range(NC) if sta.rolling[i]],
-                        "open_after": [CONTACT_NAMES[i] for i in range(NC) if sta.open[i]]}
+                        "open_after": [CONTACT_NAMES[i] for i in range(NC) if sta.open[i]],
+                        "_reset": (base.sp.copy(), base.wp.copy())}
             q_prev = None
             st0 = sta
             if D1 == stb.Delta:
@@ -611,10 +621,10 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
         points.append(st1)
         kinds.append("step")
         st0 = st1
-    return _curve(asm, points, kinds, breakage)
+    return _curve(asm, points, kinds, breakage, broken_history)
 
 
-def _curve(asm, points, kinds, breakage):
+def _curve(asm, points, kinds, breakage, broken_history):
     n = len(points)
     W = np.zeros(n)
     E = np.array([asm.energy(s) for s in points])
@@ -625,7 +635,8 @@ def _curve(asm, points, kinds, breakage):
         s0, s1 = points[i - 1], points[i]
         if kinds[i] == "after":  # the drop at fixed Delta_b: no external work
             W[i] = W[i - 1]
-            d_drop = float(np.sum(s1.f[:, 1] * (s1.sp - s0.sp) + s1.f[:, 2] * (s1.wp - s0.wp)))
+            sp0, wp0 = breakage.pop("_reset")  # history after the switch of laws (not slip)
+            d_drop = float(np.sum(s1.f[:, 1] * (s1.sp - sp0) + s1.f[:, 2] * (s1.wp - wp0)))
             Dfr[i] = Dfr[i - 1] + d_drop
             Erel[i] = Erel[i - 1] + (E[i - 1] - E[i] - d_drop)
             breakage.update(E_before=float(E[i - 1]), E_after=float(E[i]), D_drop=d_drop,
@@ -641,7 +652,8 @@ def _curve(asm, points, kinds, breakage):
     if asm.broken_tension == "none":
         notes.append("broken_tension='none' applies to the broken bonds only; contacts with disc 1 follow (14)")
     return Curve(
-        rotations=asm.rotations, broken_tension=asm.broken_tension, params=dict(asm.p),
+        rotations=asm.rotations, broken_tension=asm.broken_tension, broken_history=broken_history,
+        params=dict(asm.p),
         q_names=asm.q_names, contacts=CONTACT_NAMES,
         Delta_push=np.array([-s.Delta for s in points]),
         F=np.array([s.F for s in points]),

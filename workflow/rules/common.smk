@@ -37,3 +37,17 @@ def study_chunks(wildcards):
     if n == 1:
         return []
     return [f"results/studies/{wildcards.study}/chunks/{i}.json" for i in range(n)]
+
+
+def crosscheck_settings():
+    """The crosscheck section with its defaults (validated above)."""
+    from grainbreak.crosscheck import check_settings
+
+    return check_settings(config, "config")
+
+
+def crosscheck_params():
+    """The 14 model parameters of the crosscheck parameter set."""
+    from grainbreak.params import resolve
+
+    return resolve(config, crosscheck_settings()["parameter_set"])

@@ -73,6 +73,21 @@ properties:
       stress_test_n: {type: integer, minimum: 1}
       seed: {type: integer, minimum: 0}
       throughput_n: {type: integer, minimum: 1}
+  crosscheck:
+    type: object
+    additionalProperties: false
+    properties:
+      parameter_set: {type: string}
+      dmax_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
+      loading_steps: {type: integer, minimum: 1000}
+      checks: {type: integer, minimum: 10}
+      relax_steps: {type: integer, minimum: 0}
+      timestep_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      cundall_damping: {type: number, exclusiveMinimum: 0, maximum: 1}
+      density: {type: number, exclusiveMinimum: 0}
+      solver_steps: {type: integer, minimum: 10}
+      rate_check: {type: boolean}
+      scaling_factor: {type: number, minimum: 0}
   solver:
     type: object
     additionalProperties: false

@@ -1,0 +1,47 @@
+# The optional cross-check against LAMMPS (not part of `all`): snakemake -j2 crosscheck
+
+
+rule crosscheck_lammps:
+    """The six-disc assembly in LAMMPS against grainbreak.solver: results/crosscheck/lammps.json."""
+    input:
+        code=expand(
+            f"{SRC}/{{m}}.py",
+            m=["crosscheck", "solver", "events", "contact", "geometry", "params"],
+        ),
+    output:
+        "results/crosscheck/lammps.json",
+    log:
+        "results/logs/crosscheck_lammps.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        settings=lambda wildcards: crosscheck_settings(),
+        model=lambda wildcards: crosscheck_params(),
+    script:
+        "../scripts/crosscheck_lammps.py"
+
+
+rule crosscheck_figure:
+    """F(Delta) of LAMMPS and the solver on one figure, and their relative difference."""
+    input:
+        "results/crosscheck/lammps.json",
+        code=f"{SRC}/figures.py",
+    output:
+        pdf="results/crosscheck/lammps.pdf",
+        png="results/crosscheck/lammps.png",
+    log:
+        "results/logs/crosscheck_figure.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/crosscheck_figure.py"
+
+
+rule crosscheck:
+    """Target: the LAMMPS cross-check (JSON and figure)."""
+    input:
+        rules.crosscheck_lammps.output,
+        rules.crosscheck_figure.output,
