@@ -369,6 +369,9 @@ def main(argv=None):
         args.config = default_config_path()
     try:
         return args.func(args)
+    except BrokenPipeError:  # output piped into head & co.: stop quietly
+        sys.stderr = open(os.devnull, "w")
+        return 0
     except (InputError, P.ParamError) as exc:
         print(f"grainbreak: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
