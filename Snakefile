@@ -13,6 +13,7 @@ include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
+include: "workflow/rules/manifest.smk"
 
 
 rule all:
@@ -27,3 +28,4 @@ rule all:
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
         rules.site.output,
+        "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

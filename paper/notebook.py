@@ -172,20 +172,20 @@ display(Image(filename=str(RESULTS / "figures" / "fig6.png")))
 display(Image(filename=str(RESULTS / "figures" / "fig7.png")))
 
 # %% [markdown]
-# ## 6. Work-precision
+# ## 6. Accuracy against the 50-digit reference
 #
-# Run time against error for the closed form, the event-driven path and the fixed-step solver,
-# against the 50-digit mpmath reference. Timings vary from machine to machine; the errors do not.
+# The errors of the closed form, the event-driven path and the fixed-step solver against the
+# 50-digit mpmath reference. The run times of the same benchmark (`results/benchmarks/work_precision.*`)
+# are not shown here: they vary from run to run, and this notebook, like every artefact of the build
+# but the timings, is byte-reproducible (`results/manifest.json`).
 
 # %%
 def fmt(x):
     return "-" if x is None else f"{x:.2g}"
 
 
-display(table(["solver", "setting", "time [s]", "err Delta_b", "err F_b", "err curve"],
-              [[r["solver"], r["setting"], f"{r['time_s']:.2e}", fmt(r["err_Delta_b"]), fmt(r["err_F_b"]),
-                fmt(r["err_curve"])] for r in wp["rows"]]))
-print("targets:", wp["targets"])
-print("met:", wp["meets"])
-print(f"throughput: {wp['throughput']['sets_per_s']:.3g} parameter sets per second")
-display(Image(filename=str(RESULTS / "benchmarks" / "work_precision.png")))
+display(table(["solver", "setting", "err Delta_b", "err F_b", "err curve"],
+              [[r["solver"], r["setting"], fmt(r["err_Delta_b"]), fmt(r["err_F_b"]), fmt(r["err_curve"])]
+               for r in wp["rows"]]))
+print("error targets met:", {k: v for k, v in wp["meets"].items() if "error" in k})
+print("timings: results/benchmarks/work_precision.json (not reproduced here)")

@@ -1,7 +1,14 @@
 """Shared fixtures: the derivation artefact built into a temporary folder, so that no test depends
-on a previous `snakemake` run (a clean checkout has no results/)."""
+on a previous `snakemake` run (a clean checkout has no results/); and one clean pipeline build per
+session (`clean_build`), shared by the pipeline, reliability and bad-input tests (each of which
+works on a copy of it, or compares with it)."""
+
+import sys
+from pathlib import Path
 
 import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # tests/repo_copy.py
 
 
 @pytest.fixture(scope="session")
@@ -12,3 +19,15 @@ def derivation_json(tmp_path_factory):
     path = d / "derivation.json"
     derivation.save(derivation.derive(), str(path), str(d / "derivation.tex"))
     return str(path)
+
+
+@pytest.fixture(scope="session")
+def clean_build(tmp_path_factory):
+    """A copy of the repository and `snakemake -j2` run in it from nothing: (path, completed process).
+    Read-only for the tests: copy it (repo_copy.clone_build) before changing anything."""
+    from repo_copy import copy_repo, snakemake
+
+    work = copy_repo(tmp_path_factory.mktemp("clean_build"))
+    r = snakemake(work, "-j2")
+    assert r.returncode == 0, r.output[-5000:]
+    return work, r

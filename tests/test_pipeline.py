@@ -1,24 +1,21 @@
 """End-to-end Snakemake runs in a copy of the repository (tracked + untracked-not-ignored files).
 
-The cold build runs once per module (fixture `built`); the other tests reuse that copy and
-leave it as they found it (up to date).  Snakemake is the one of the venv running the tests;
+The cold build runs once per session (conftest fixture `clean_build`); `built` is a copy of it that
+the tests below reuse and leave as they found it (up to date).  Snakemake is the one of the venv running the tests;
 the copy's own src/ comes first on PYTHONPATH so the copy is self-contained.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import re
-import shutil
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 import yaml
+from repo_copy import clone_build, copy_repo, snakemake, tree_state
 
 pytestmark = pytest.mark.slow
 
@@ -32,37 +29,9 @@ SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
 BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}
 SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
+MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
 ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
-            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS)
-
-
-def repo_files(root: Path) -> list[str]:
-    out = subprocess.run(["git", "-C", str(root), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                         check=True, capture_output=True).stdout
-    return sorted({f.decode() for f in out.split(b"\0") if f})
-
-
-def copy_repo(dest: Path) -> Path:
-    files = repo_files(REPO)
-    assert "Snakefile" in files and "config/config.yaml" in files
-    for rel in files:
-        src = REPO / rel
-        if not src.exists() and not src.is_symlink():  # tracked but deleted in the work tree
-            continue
-        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(src, dest / rel, follow_symlinks=False)
-    assert not (dest / "results").exists(), "results/ must not be tracked"
-    return dest
-
-
-def snakemake(cwd: Path, *args, timeout=1800):
-    env = dict(os.environ)
-    env.pop("GRAINBREAK_CONFIG", None)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "src"), env.get("PYTHONPATH")]))
-    r = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env,
-                       capture_output=True, text=True, timeout=timeout)
-    r.output = r.stdout + r.stderr
-    return r
+            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | MANIFEST_JOB)
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -91,16 +60,6 @@ def rule_lines(output: str) -> set[str]:
     return set(re.findall(r"^\s*(?:local)?rule (\w+):\s*$", output, re.M))
 
 
-def tree_state(root: Path) -> dict[str, tuple[str, int]]:
-    """relative path -> (sha256 of the bytes, mtime_ns) for every file under root."""
-    state = {}
-    for path in sorted(root.rglob("*")):
-        if path.is_file():
-            state[str(path.relative_to(root))] = (hashlib.sha256(path.read_bytes()).hexdigest(),
-                                                  path.stat().st_mtime_ns)
-    return state
-
-
 def touch_later(path: Path, newer_than: Path):
     """Give `path` an mtime later than its own and than `newer_than`'s, but not in the future
     (Snakemake compares script and output mtimes; a future mtime would stay 'newer' after a rerun)."""
@@ -113,11 +72,10 @@ def touch_later(path: Path, newer_than: Path):
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    work = copy_repo(tmp_path_factory.mktemp("repo"))
-    r = snakemake(work, "-j2")
-    assert r.returncode == 0, r.output[-5000:]
-    return work, r
+def built(clean_build, tmp_path_factory):
+    """A copy of the session's clean build (conftest.clean_build), which the tests below may edit."""
+    src, r = clean_build
+    return clone_build(src, tmp_path_factory.mktemp("repo")), r
 
 
 def test_cold_build(built):
@@ -150,9 +108,9 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert dry.returncode == 0, dry.output[-5000:]
     stats = job_stats(dry.output)
     assert stats, dry.output[-3000:]
-    assert set(stats) - {"all"} == {"fig5"} | SHOW_JOBS, stats
+    assert set(stats) - {"all"} == {"fig5"} | SHOW_JOBS | MANIFEST_JOB, stats
     assert stats["fig5"] == 1
-    assert rule_lines(dry.output) - {"all"} == {"fig5"} | SHOW_JOBS
+    assert rule_lines(dry.output) - {"all"} == {"fig5"} | SHOW_JOBS | MANIFEST_JOB
     for rule in ("derive", "fig5_data", "printed_closed_form"):
         assert rule not in stats and rule not in rule_lines(dry.output)
     assert tree_state(work / "results") == before, "a dry run changed results/"
@@ -160,11 +118,12 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     # run it for real: only the figure is redrawn, and the copy is up to date again
     real = snakemake(work, "-j2")
     assert real.returncode == 0, real.output[-5000:]
-    assert set(job_stats(real.output)) - {"all"} == {"fig5"} | SHOW_JOBS
+    assert set(job_stats(real.output)) - {"all"} == {"fig5"} | SHOW_JOBS | MANIFEST_JOB
     after = tree_state(work / "results")
     changed = {p for p in after if after[p] != before.get(p)}
     assert {"figures/fig5.pdf", "figures/fig5.png"} <= changed
-    shown = {"notebook/notebook.ipynb", "notebook/notebook.html", "report.html", "logs/notebook.log", "logs/site.log"}
+    shown = {"notebook/notebook.ipynb", "notebook/notebook.html", "report.html", "logs/notebook.log", "logs/site.log",
+             "manifest.json"}
     assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"} | shown, changed
     again = snakemake(work, "-j2", "-n")
     assert "Nothing to be done" in again.output, again.output[-3000:]
@@ -179,8 +138,8 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
 
 
 @pytest.mark.parametrize("eq, expected", [
-    ("12", ERRATA_JOBS | SHOW_JOBS),  # not used by any figure: only the check and the report (and its readers)
-    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
+    ("12", ERRATA_JOBS | SHOW_JOBS | MANIFEST_JOB),  # not used by any figure: only the check and the report (and its readers)
+    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | MANIFEST_JOB | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
     work, _ = built
@@ -219,7 +178,7 @@ def test_adding_a_study_runs_only_its_jobs(built):
                         "    chunks: 1\n")
         dry = snakemake(work, "-j2", "-n")
         assert dry.returncode == 0, dry.output[-3000:]
-        assert set(job_stats(dry.output)) - {"all"} == {"study_merge", "site"}, job_stats(dry.output)
+        assert set(job_stats(dry.output)) - {"all"} == {"study_merge", "site", "manifest"}, job_stats(dry.output)
         assert "results/studies/my_beta_scan/figure.pdf" in dry.output
     finally:
         path.write_text(original)

@@ -63,7 +63,7 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
         "validity": impact["summary"]["validity"],
         "routes": routes(sec3_figs or {}),
-        "benchmarks": bench or {},
+        "benchmarks": accuracy_view(bench or {}),
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,
     }
@@ -92,13 +92,46 @@ def _impact_text(e):
     return imp.get("note", "")
 
 
+#: where the timings live: the one part of the build that is not byte-reproducible (README).
+TIMING_FILES = ("benchmarks/work_precision.json", "benchmarks/work_precision.csv", "benchmarks/work_precision.png",
+                "benchmarks/stress_test_timing.json")
+TIMING_KEYS = ("time_s", "median_s", "sets_per_s", "seconds_reference", "seconds_total")
+
+
+def accuracy_view(bench: dict) -> dict:
+    """The benchmarks without their timings: the errors against the 50-digit reference, the
+    statuses of the stress test, the error targets.  What the report shows, so that the report is
+    byte-reproducible; the timings stay in their own files (TIMING_FILES)."""
+    def strip(x):
+        if isinstance(x, dict):
+            return {k: strip(v) for k, v in x.items() if k not in TIMING_KEYS}
+        if isinstance(x, list):
+            return [strip(v) for v in x]
+        return x
+
+    out = {}
+    wp = (bench or {}).get("work_precision")
+    if wp:
+        out["work_precision"] = {
+            "reference": wp.get("reference"), "rows": strip(wp.get("rows", [])),
+            "fixed_step_order": strip(wp.get("fixed_step_order")),
+            "targets": {k: v for k, v in (wp.get("targets") or {}).items() if "error" in k},
+            "meets": {k: v for k, v in (wp.get("meets") or {}).items() if "error" in k},
+        }
+    if (bench or {}).get("stress_test"):
+        out["stress_test"] = strip(bench["stress_test"])
+    if out:
+        out["timings"] = ["results/" + f for f in TIMING_FILES]
+    return out
+
+
 def _bench_rows(b):
     wp, st = b.get("work_precision"), b.get("stress_test")
     rows = []
     if wp:
         for r in wp["rows"]:
             errs = [v for v in (r["err_Delta_b"], r["err_F_b"], r["err_F_after"], r["err_curve"]) if v is not None]
-            rows.append((r["solver"], r["setting"], f"{r['time_s']:.3g}", f"{max(errs):.2g}"))
+            rows.append((r["solver"], r["setting"], f"{max(errs):.2g}"))
     srows = []
     if st:
         for k, v in st["outputs"].items():
@@ -107,18 +140,22 @@ def _bench_rows(b):
     return rows, srows
 
 
+TIMING_NOTE = ("Run times are not shown here: they are this machine's, vary from run to run, and live in their "
+               "own files (the one part of the build that is not byte-reproducible): ")
+
+
 def _bench_md(b):
+    b = accuracy_view(b)
     if not b:
         return []
     rows, srows = _bench_rows(b)
     wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
-    L = ["", "## Speed and accuracy (timings: this machine, not reproducible byte for byte)", "",
-         "![work-precision](../benchmarks/work_precision.png)", "",
-         "| solver | setting | median time (s) | max rel. error |", "|---|---|---|---|"]
-    L += [f"| {a} | {s} | {t} | {e} |" for a, s, t, e in rows]
+    L = ["", "## Accuracy against the 50-digit reference", "",
+         TIMING_NOTE + ", ".join(f"[{f}](../{f})" for f in TIMING_FILES) + ".", "",
+         "| solver | setting | max rel. error |", "|---|---|---|"]
+    L += [f"| {a} | {s} | {e} |" for a, s, e in rows]
     if wp:
-        L += ["", f"Vectorized closed form: {wp['throughput']['sets_per_s']:.3g} breakage points/s. "
-              f"Targets met: {wp['meets']}."]
+        L += ["", f"Error targets met: {wp['meets']}."]
     if st:
         L += ["", f"Stress test: {st['n_random']} random sets over {st['decades']} decades + {st['n_edge']} edge "
               f"cases; set statuses (float64) {st['set_status_f64']}; mismatches {st['status_mismatch']}.", "",
@@ -128,22 +165,18 @@ def _bench_md(b):
 
 
 def _bench_html(b):
+    b = accuracy_view(b)
     if not b:
         return []
-    import base64
-
     rows, srows = _bench_rows(b)
     wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
-    H = ["<h2>Speed and accuracy</h2><p>Timings are this machine's (2 cores) and vary between runs.</p>"]
-    if b.get("png"):
-        H.append(f"<img alt='work-precision' style='max-width:100%' src='data:image/png;base64,"
-                 f"{base64.b64encode(b['png']).decode()}'>")
-    H.append("<table><tr><th>solver</th><th>setting</th><th>median time (s)</th><th>max rel. error</th></tr>")
-    H += [f"<tr><td>{html.escape(a)}</td><td>{s}</td><td>{t}</td><td>{e}</td></tr>" for a, s, t, e in rows]
+    H = ["<h2>Accuracy against the 50-digit reference</h2><p>" + html.escape(TIMING_NOTE)
+         + ", ".join(f"<a href='../{f}'>{f}</a>" for f in TIMING_FILES) + ".</p>"]
+    H.append("<table><tr><th>solver</th><th>setting</th><th>max rel. error</th></tr>")
+    H += [f"<tr><td>{html.escape(a)}</td><td>{s}</td><td>{e}</td></tr>" for a, s, e in rows]
     H.append("</table>")
     if wp:
-        H.append(f"<p>Vectorized closed form: {wp['throughput']['sets_per_s']:.3g} breakage points/s. "
-                 f"Targets met: {html.escape(str(wp['meets']))}.</p>")
+        H.append(f"<p>Error targets met: {html.escape(str(wp['meets']))}.</p>")
     if st:
         H.append(f"<p>Stress test: {st['n_random']} random sets over {st['decades']} decades + {st['n_edge']} edge "
                  f"cases; statuses {html.escape(str(st['set_status_f64']))}.</p><table><tr><th>output</th>"

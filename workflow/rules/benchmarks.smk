@@ -55,7 +55,8 @@ rule stress_test:
         mp_code=rules.mp_reference.output[0],
         code=expand(f"{SRC}/{{m}}.py", m=["stress_test", "precision", "closedform"]),
     output:
-        "results/benchmarks/stress_test.json",
+        json="results/benchmarks/stress_test.json",
+        timing="results/benchmarks/stress_test_timing.json",
     log:
         "results/logs/stress_test.log",
     conda:

@@ -15,14 +15,13 @@ for e in checks["entries"]:
     e["impact"] = impact["impact"].get(key)
     e["changes_figure"] = impact["changes_figure"].get(key, [])
 sec3_figs = {f: json.load(open(getattr(snakemake.input, f))) for f in ("fig6", "fig7")}
+# the report shows the accuracy only; the timings stay in results/benchmarks/ (report.accuracy_view)
 bench = {"work_precision": json.load(open(snakemake.input.work_precision)),
-         "stress_test": json.load(open(snakemake.input.stress_test)),
-         "png": open(snakemake.input.work_precision_png, "rb").read()}
+         "stress_test": json.load(open(snakemake.input.stress_test))}
 rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json.load(open(snakemake.input.fig5)),
                    checks["equations_latex"], sec3_figs, bench)
 with open(snakemake.output.json, "w") as fh:
-    json.dump({k: v for k, v in rep.items() if k != "benchmarks"} | {"benchmarks": {
-        k: v for k, v in rep["benchmarks"].items() if k != "png"}}, fh, indent=1, sort_keys=True)
+    json.dump(rep, fh, indent=1, sort_keys=True)
     fh.write("\n")
 with open(snakemake.output.md, "w") as fh:
     fh.write(report.to_markdown(rep))

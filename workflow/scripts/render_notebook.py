@@ -20,7 +20,9 @@ nb.metadata.pop("jupytext", None)  # the pairing belongs to paper/notebook.py, n
 for i, cell in enumerate(nb.cells):  # nbformat draws random cell ids; number them instead
     cell.id = f"cell-{i:02d}"
 
-os.environ["GRAINBREAK_RESULTS"] = results  # inherited by the kernel
+# inherited by the kernel (which runs in `root`); relative, so that the output does not depend on
+# where the checkout lives (two clean builds in two folders give the same bytes)
+os.environ["GRAINBREAK_RESULTS"] = os.path.relpath(results, root)
 client = NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": root}})
 client.execute()
 

@@ -1,0 +1,75 @@
+"""Helpers shared by the end-to-end tests: a copy of the repository, Snakemake run in it, hashes
+of a results/ tree.  (Not a test module; conftest.py builds one clean copy per session.)"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def repo_files(root: Path) -> list[str]:
+    out = subprocess.run(["git", "-C", str(root), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                         check=True, capture_output=True).stdout
+    return sorted({f.decode() for f in out.split(b"\0") if f})
+
+
+def copy_repo(dest: Path) -> Path:
+    """The tracked + untracked-not-ignored files of this checkout (no results/, no .snakemake/)."""
+    files = repo_files(REPO)
+    assert "Snakefile" in files and "config/config.yaml" in files
+    for rel in files:
+        src = REPO / rel
+        if not src.exists() and not src.is_symlink():  # tracked but deleted in the work tree
+            continue
+        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dest / rel, follow_symlinks=False)
+    assert not (dest / "results").exists(), "results/ must not be tracked"
+    return dest
+
+
+def clone_build(src: Path, dest: Path) -> Path:
+    """A copy of a built copy (results/ and .snakemake/ included, mtimes kept): up to date as it is."""
+    shutil.copytree(src, dest, symlinks=True, dirs_exist_ok=True)
+    return dest
+
+
+def env_for(cwd: Path) -> dict:
+    """The environment of a process run in the copy: the copy's own src/ first on PYTHONPATH, no
+    GRAINBREAK_CONFIG, and a private cache for the CLI's generated code."""
+    env = dict(os.environ)
+    env.pop("GRAINBREAK_CONFIG", None)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "src"), env.get("PYTHONPATH")]))
+    env["XDG_CACHE_HOME"] = str(cwd / ".cache")
+    return env
+
+
+def snakemake(cwd: Path, *args, timeout=1800):
+    r = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
+                       capture_output=True, text=True, timeout=timeout)
+    r.output = r.stdout + r.stderr
+    return r
+
+
+def tree_hashes(root: Path) -> dict[str, str]:
+    """results/-relative path -> sha256 of every file under root."""
+    out = {}
+    for path in sorted(root.rglob("*")):
+        if path.is_file():
+            out[path.relative_to(root).as_posix()] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return out
+
+
+def tree_state(root: Path) -> dict[str, tuple[str, int]]:
+    """relative path -> (sha256 of the bytes, mtime_ns) for every file under root."""
+    state = {}
+    for path in sorted(root.rglob("*")):
+        if path.is_file():
+            state[str(path.relative_to(root))] = (hashlib.sha256(path.read_bytes()).hexdigest(),
+                                                  path.stat().st_mtime_ns)
+    return state

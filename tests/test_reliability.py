@@ -1,0 +1,204 @@
+"""Reliability of the build (issue #8): byte-identical rebuilds and interrupted builds.
+
+* Two clean builds (conftest `clean_build` and one more here, in another folder) give the same
+  bytes for every file under results/ but the named timing files (grainbreak.manifest.NOT_REPRODUCIBLE),
+  and results/manifest.json lists exactly that: every other file with its sha256, the timings flagged.
+* A build killed with SIGKILL (the whole process group) at several points is refused as it is
+  (stale lock; incomplete outputs named by Snakemake's incomplete-file tracking), and after
+  `snakemake --unlock` + `snakemake -j2 --rerun-incomplete` it ends with the same artefacts as a
+  clean build.
+
+Both take a full build each (~30 s on 2 cores).
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+from repo_copy import copy_repo, env_for, snakemake, tree_hashes
+
+from grainbreak import manifest
+
+pytestmark = pytest.mark.slow
+
+
+def reproducible(hashes: dict) -> dict:
+    return {k: v for k, v in hashes.items() if manifest.exception_reason(k) is None}
+
+
+@pytest.fixture(scope="module")
+def second_build(tmp_path_factory):
+    work = copy_repo(tmp_path_factory.mktemp("second_build"))
+    r = snakemake(work, "-j2")
+    assert r.returncode == 0, r.output[-5000:]
+    return work
+
+
+def test_manifest_lists_every_file(clean_build):
+    work, _ = clean_build
+    results = work / "results"
+    man = json.loads((results / "manifest.json").read_text())
+    files = tree_hashes(results)
+    files.pop("manifest.json")
+    assert set(man["artefacts"]) | set(man["not_reproducible"]) == set(files)
+    assert not set(man["artefacts"]) & set(man["not_reproducible"])
+    for rel, entry in man["artefacts"].items():
+        assert entry["sha256"] == files[rel], rel
+        assert entry["bytes"] == (results / rel).stat().st_size
+    for rel, entry in man["not_reproducible"].items():
+        assert entry == {"reproducible": False, "why": manifest.NOT_REPRODUCIBLE[rel]}
+        assert "sha256" not in entry
+    # the named exceptions are the timing files, and the build makes all of them but pipeline.json
+    assert set(man["not_reproducible"]) == set(manifest.NOT_REPRODUCIBLE) - {"benchmarks/pipeline.json"}
+    # the report and the notebook show no timings (they live in their own files)
+    for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
+        text = (results / rel).read_text()
+        assert "time_s" not in text and "sets_per_s" not in text and "seconds_reference" not in text, rel
+    assert str(work) not in (results / "notebook/notebook.ipynb").read_text()
+
+
+def test_two_clean_builds_are_byte_identical(clean_build, second_build):
+    first, _ = clean_build
+    a, b = tree_hashes(first / "results"), tree_hashes(second_build / "results")
+    assert set(a) == set(b), set(a) ^ set(b)
+    differ = sorted(k for k in a if a[k] != b[k])
+    unexpected = [k for k in differ if manifest.exception_reason(k) is None]
+    assert not unexpected, f"not byte-identical across two clean builds: {unexpected}"
+    same = [k for k in a if a[k] == b[k]]
+    # the manifests themselves are byte-identical (the exceptions carry no hash)
+    assert (first / "results/manifest.json").read_bytes() == (second_build / "results/manifest.json").read_bytes()
+    ma = json.loads((first / "results/manifest.json").read_text())
+    mb = json.loads((second_build / "results/manifest.json").read_text())
+    assert manifest.compare(ma, mb) == {"differ": [], "only_first": [], "only_second": []}
+    print(f"\nbyte-identity: {len(a)} files under results/; {len(same)} byte-identical across two clean builds "
+          f"(manifest.json included); {len(differ)} differ, all named exceptions: {differ}; "
+          f"exceptions listed: {sorted(ma['not_reproducible'])}")
+
+
+# --- interrupted builds ------------------------------------------------------------------------
+
+#: where to kill: the start of a job of this rule (None: a time after the start), then a delay.
+KILL_POINTS = [
+    (None, 2.0),               # while the DAG is built / the first job starts
+    ("derive", 2.0),           # inside the sympy derivation (the first, longest job)
+    ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
+    ("stress_test", 1.0),      # a job with a process pool of its own
+    ("notebook", 1.5),         # a job with a Jupyter kernel
+    ("manifest", 0.0),         # the last job
+]
+
+
+class Run:
+    """`snakemake ARGS` in its own process group, its output collected line by line."""
+
+    def __init__(self, cwd: Path, *args):
+        self.lines: list[str] = []
+        self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                     start_new_session=True)
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+        self.t0 = time.monotonic()
+
+    def _read(self):
+        for line in self.proc.stdout:
+            self.lines.append(line)
+
+    def started(self, rule) -> bool:
+        return any(line.strip() in (f"rule {rule}:", f"localrule {rule}:") for line in list(self.lines))
+
+    def kill_at(self, rule, delay, timeout=120.0) -> bool:
+        """SIGKILL the process group `delay` s after a job of `rule` started (or after the start).
+        False if the build ended first."""
+        while rule is not None and not self.started(rule):
+            if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
+                return False
+            time.sleep(0.05)
+        end = time.monotonic() + delay
+        while time.monotonic() < end:
+            if self.proc.poll() is not None:
+                return False
+            time.sleep(0.02)
+        if self.proc.poll() is not None:
+            return False
+        os.killpg(self.proc.pid, signal.SIGKILL)
+        self.proc.wait()
+        self.reader.join(5)
+        return True
+
+    def finish(self, timeout=900.0) -> int:
+        rc = self.proc.wait(timeout)
+        self.reader.join(5)
+        return rc
+
+    @property
+    def output(self):
+        return "".join(self.lines)
+
+
+def incomplete(work: Path) -> list[str]:
+    d = work / ".snakemake" / "incomplete"
+    if not d.is_dir():
+        return []
+    names = []
+    for p in d.iterdir():
+        try:
+            names.append(base64.b64decode(p.name.encode()).decode())
+        except ValueError:
+            pass
+    return sorted(n for n in names if n.startswith("results/"))
+
+
+def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp_path):
+    work = copy_repo(tmp_path / "repo")
+    tried, interrupted_jobs, refused_incomplete = [], [], 0
+    run = Run(work, "-j2")
+    for rule, delay in KILL_POINTS:
+        assert run.kill_at(rule, delay), f"the build ended before the kill point {rule} + {delay} s"
+        tried.append(f"{rule or 'start'}+{delay}s")
+        # outputs of the jobs the kill interrupted that exist on disk (half-written, or written but
+        # not yet checked by Snakemake); a missing output needs no protection, it is rebuilt anyway
+        half = [f for f in incomplete(work) if (work / f).exists()]
+        interrupted_jobs.append(incomplete(work))
+        before = tree_hashes(work / "results") if (work / "results").exists() else {}
+        # as it is, the interrupted build is refused: Snakemake names the incomplete outputs, or else
+        # finds the lock of the killed process
+        plain = snakemake(work, "-j2")
+        assert plain.returncode != 0, plain.output[-3000:]
+        assert ("IncompleteFilesException" if half else "LockException") in plain.output, plain.output[-3000:]
+        assert (tree_hashes(work / "results") if (work / "results").exists() else {}) == before
+        assert snakemake(work, "--unlock").returncode == 0
+        # unlocked, a half-written output is never taken as done: Snakemake names it and stops
+        dry = snakemake(work, "-j2", "-n")
+        if half:
+            assert dry.returncode != 0 and "IncompleteFilesException" in dry.output, dry.output[-3000:]
+            for f in half:
+                assert f in dry.output
+            refused_incomplete += 1
+        else:
+            assert dry.returncode == 0, dry.output[-3000:]
+        assert (tree_hashes(work / "results") if (work / "results").exists() else {}) == before
+        run = Run(work, "-j2", "--rerun-incomplete")
+    assert run.finish() == 0, run.output[-5000:]
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output
+
+    clean, _ = clean_build
+    got, want = tree_hashes(work / "results"), tree_hashes(clean / "results")
+    assert set(got) == set(want), set(got) ^ set(want)
+    assert reproducible(got) == reproducible(want)
+    assert (work / "results/manifest.json").read_bytes() == (clean / "results/manifest.json").read_bytes()
+    assert sum(1 for h in interrupted_jobs if h) >= 3, interrupted_jobs  # most kills caught a job mid-way
+    assert refused_incomplete >= 1, interrupted_jobs
+    print(f"\nkill points: {len(tried)} tried ({', '.join(tried)}), {len(tried)} recovered (final results/ = clean "
+          f"build: {len(reproducible(got))} artefacts byte-identical, manifest identical); incomplete outputs "
+          f"refused after {refused_incomplete} of them: {interrupted_jobs}")
+

@@ -1,0 +1,12 @@
+rule manifest:
+    """results/manifest.json: every file under results/ with its sha256; the timings flagged by name.
+    Its inputs are every other target of `rule all` (read when the DAG is built), so it runs last."""
+    input:
+        targets=lambda wildcards: [f for f in rules.all.input if f != "results/manifest.json"],
+        code=f"{SRC}/manifest.py",
+    output:
+        "results/manifest.json",
+    conda:
+        "../envs/grainbreak.yaml"
+    script:
+        "../scripts/manifest.py"

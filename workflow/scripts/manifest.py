@@ -1,0 +1,10 @@
+"""Rule manifest: results/manifest.json (grainbreak.manifest)."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
+
+import os
+
+from grainbreak import manifest
+
+manifest.write(os.path.dirname(snakemake.output[0]), snakemake.output[0])
