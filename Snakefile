@@ -2,9 +2,8 @@
 # Thin on purpose: configuration, validation, includes and the default target.
 
 
-configfile: "config/config.yaml"
-
-
+# config/config.yaml: read (yaml.safe_load) and validated in workflow/rules/common.smk; no `configfile:`
+# directive, whose loader would run the Python of a YTE template.
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"

@@ -94,5 +94,11 @@ def printed_module(paper_dir=None, results_dir="results"):
         derivation.save(printed.build(paper_dir), js, tex)
         codegen.generate(js, py, key=key)
 
-    key = inputs_key(printed_inputs(paper_dir))
+    try:
+        key = inputs_key(printed_inputs(paper_dir))
+    except FileNotFoundError as exc:
+        from .transcription import TranscriptionError
+
+        raise TranscriptionError(f"{os.path.relpath(exc.filename)}: file not found (the printed closed forms "
+                                 "read paper/symbols.yaml and the equation files of (34)-(37), (41), (43))") from None
     return _get("printed_closed_form", key, [os.path.join(results_dir, "paper", "printed_closed_form.py")], build)

@@ -19,6 +19,7 @@ import os
 import sys
 
 from . import params as P
+from .transcription import TranscriptionError
 
 EXIT_BAD_INPUT = 2
 
@@ -268,7 +269,7 @@ def main(argv=None):
         args.config = default_config_path()
     try:
         return args.func(args)
-    except (InputError, P.ParamError) as exc:
+    except (InputError, P.ParamError, TranscriptionError) as exc:
         print(f"grainbreak: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except FloatingPointError as exc:

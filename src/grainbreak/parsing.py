@@ -27,6 +27,10 @@ INDICES = ("i", "j", "k", "l")
 SCALAR_FIELDS = ("omega", "psi", "Phi", "Dis")
 
 
+ALLOWED = ("allowed: numbers, the declared symbols, + - * / **, one comparison, " + " ".join(FUNCTIONS)
+           + "; see paper/README.md")
+
+
 class ParseError(ValueError):
     """A string that the restricted grammar does not accept."""
 
@@ -63,14 +67,14 @@ def parse(text: str, names, *, index_notation: bool = False, where: str = "", ev
     try:
         tree = ast.parse(text.strip(), mode="eval")
     except SyntaxError as exc:
-        raise ParseError(f"{prefix}not a valid expression ({exc.msg}): {text!r}") from None
+        raise ParseError(f"{prefix}not a valid expression ({exc.msg}): {text!r} ({ALLOWED})") from None
     if sum(1 for _ in ast.walk(tree)) > MAX_NODES:
         raise ParseError(f"{prefix}expression too large")
     allowed = set(names)
 
     def fail(node, why):
         frag = ast.get_source_segment(text.strip(), node) or type(node).__name__
-        raise ParseError(f"{prefix}{why}: {frag!r}")
+        raise ParseError(f"{prefix}{why}: {frag!r} ({ALLOWED})")
 
     def walk(node):
         if isinstance(node, ast.Expression):

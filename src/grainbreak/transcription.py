@@ -23,10 +23,22 @@ def _load_yaml(path):
     return read_yaml(path, TranscriptionError)
 
 
+def _rel(path):
+    return os.path.relpath(path)
+
+
 def load_symbols(paper_dir=PAPER_DIR) -> dict:
-    data = _load_yaml(os.path.join(paper_dir, "symbols.yaml"))
+    path = os.path.join(paper_dir, "symbols.yaml")
+    data = _load_yaml(path)
     if not isinstance(data, dict) or not isinstance(data.get("symbols"), dict):
-        raise TranscriptionError(f"{paper_dir}/symbols.yaml: needs a mapping 'symbols'")
+        raise TranscriptionError(f"{_rel(path)}: needs a mapping 'symbols' (name: {{latex, unit, meaning}})")
+    for name, spec in data["symbols"].items():
+        if not isinstance(name, str) or not name.isidentifier() or name.startswith("_"):
+            raise TranscriptionError(f"{_rel(path)}: symbols.{name!r}: a symbol name must be a Python-style "
+                                     "identifier (letters, digits, _; not starting with _)")
+        if not isinstance(spec, dict) or not isinstance(spec.get("unit"), str):
+            raise TranscriptionError(f"{_rel(path)}: symbols.{name}: must be a mapping with a 'unit' string "
+                                     "(N, m, products and powers, or 1)")
     return data["symbols"]
 
 
@@ -67,13 +79,19 @@ def load_equation(path, names) -> Equation:
         if key not in data:
             raise TranscriptionError(f"{where}: missing key {key!r}")
     eid = str(data["id"])
+    stem = os.path.splitext(os.path.basename(path))[0]
+    if stem.startswith("eq") and stem[2:].isdigit() and eid != str(int(stem[2:])):
+        raise TranscriptionError(f"{where}: id {eid!r} does not match the file name (allowed: {int(stem[2:])!r})")
+    if not isinstance(data["items"], list) or not data["items"]:
+        raise TranscriptionError(f"{where}: equation ({eid}): 'items' must be a non-empty list of items")
     items = {}
-    for k, raw in enumerate(data["items"] or []):
+    for k, raw in enumerate(data["items"]):
         if not isinstance(raw, dict) or "item" not in raw:
             raise TranscriptionError(f"{where}: items[{k}] needs a name ('item')")
         unknown = set(raw) - {"item", "lhs", "rhs", "expr", "condition", "free", "note"}
         if unknown:
-            raise TranscriptionError(f"{where}: item {raw['item']!r}: unknown key(s) {sorted(unknown)}")
+            raise TranscriptionError(f"{where}: equation ({eid}) item {raw['item']!r}: unknown key(s) "
+                                     f"{sorted(unknown)}; allowed: item lhs rhs expr condition free note")
         it = Item(eid, str(raw["item"]), free=tuple(raw.get("free") or ()), note=str(raw.get("note", "")), raw=raw)
         idx = it.index_notation
         for key in ("lhs", "rhs", "expr", "condition"):
@@ -109,10 +127,97 @@ def load_equations(paper_dir=PAPER_DIR, ids=None) -> dict:
     return out
 
 
+PARAMETER_NAMES = ("R", "k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL", "mu_s", "mu_m", "muL_sigmaL", "C_N", "C_S",
+                   "M_C")
+
+
 def load_parameters(paper_dir=PAPER_DIR) -> dict:
-    return _load_yaml(os.path.join(paper_dir, "parameters.yaml"))
+    """paper/parameters.yaml, checked: every printed value a finite number, every relation a
+    restricted expression over the parameter names and alpha, beta."""
+    import math
+
+    path = os.path.join(paper_dir, "parameters.yaml")
+    where = _rel(path)
+    data = _load_yaml(path)
+    if not isinstance(data, dict):
+        raise TranscriptionError(f"{where}: must be a mapping (printed, figure_sets, listed_parameters, not_printed)")
+    for key in ("printed", "listed_parameters"):
+        if not isinstance(data.get(key), list):
+            raise TranscriptionError(f"{where}: {key}: missing or not a list")
+    bad = [x for x in data["listed_parameters"] + list(data.get("not_printed") or []) if x not in PARAMETER_NAMES]
+    if bad:
+        raise TranscriptionError(f"{where}: listed_parameters: unknown {bad!r}; allowed: {' '.join(PARAMETER_NAMES)}")
+    for k, row in enumerate(data["printed"]):
+        if not isinstance(row, dict) or row.get("symbol") not in PARAMETER_NAMES:
+            sym = row.get("symbol") if isinstance(row, dict) else row
+            raise TranscriptionError(f"{where}: printed[{k}].symbol = {sym!r}: must be one of {' '.join(PARAMETER_NAMES)}")
+        if "value" in row:
+            v = row["value"]
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise TranscriptionError(f"{where}: printed[{k}] ({row['symbol']}).value = {v!r}: must be a finite number")
+            if not isinstance(row.get("unit"), str):
+                raise TranscriptionError(f"{where}: printed[{k}] ({row['symbol']}).unit: missing (a string, '' if none)")
+        elif "relation" in row:
+            try:
+                parse(str(row["relation"]), PARAMETER_NAMES + ("alpha", "beta"),
+                      where=f"{where}: printed[{k}] ({row['symbol']}).relation")
+            except ParseError as exc:
+                raise TranscriptionError(str(exc)) from None
+        else:
+            raise TranscriptionError(f"{where}: printed[{k}] ({row['symbol']}): needs 'value' or 'relation'")
+    for name, spec in (data.get("figure_sets") or {}).items():
+        if not isinstance(spec, dict):
+            raise TranscriptionError(f"{where}: figure_sets.{name}: must be a mapping")
+        for sym, v in spec.items():
+            if isinstance(v, dict):
+                x = v.get("value")
+                xs = x if isinstance(x, list) and x else [x]
+                if any(isinstance(y, bool) or not isinstance(y, (int, float)) or not math.isfinite(y) or y <= 0
+                       for y in xs):
+                    raise TranscriptionError(f"{where}: figure_sets.{name}.{sym}.value = {x!r}: must be a finite "
+                                             "number > 0 (or a list of them)")
+    return data
+
+
+#: the numbered equations of the paper, one file each
+EQUATIONS = 57
+
+#: the evaluations grainbreak.claims knows (the `test` of each claim)
+CLAIM_TESTS = ("no_rotation", "tension_2_3", "compression_4_3", "fig5_drop", "alpha_peak", "alpha_drop",
+               "alpha_strain", "alpha_contraction", "beta_peak", "beta_drop", "beta_contraction")
 
 
 def load_claims(paper_dir=PAPER_DIR) -> list:
-    data = _load_yaml(os.path.join(paper_dir, "claims.yaml"))
+    path = os.path.join(paper_dir, "claims.yaml")
+    where = _rel(path)
+    data = _load_yaml(path)
+    if not isinstance(data, dict) or not isinstance(data.get("claims"), list) or not data["claims"]:
+        raise TranscriptionError(f"{where}: needs a non-empty list 'claims'")
+    seen = set()
+    for k, c in enumerate(data["claims"]):
+        if not isinstance(c, dict):
+            raise TranscriptionError(f"{where}: claims[{k}]: must be a mapping (id section printed reading test)")
+        missing = [f for f in ("id", "section", "printed", "reading", "test") if not isinstance(c.get(f), str)]
+        if missing:
+            raise TranscriptionError(f"{where}: claims[{k}] ({c.get('id')}): missing or not text: {', '.join(missing)}")
+        if c["test"] not in CLAIM_TESTS:
+            raise TranscriptionError(f"{where}: claim {c['id']}: test = {c['test']!r}: must be one of "
+                                     f"{' '.join(CLAIM_TESTS)}")
+        if c["id"] in seen:
+            raise TranscriptionError(f"{where}: claim {c['id']}: id given twice")
+        seen.add(c["id"])
     return data["claims"]
+
+
+def validate_paper(paper_dir=PAPER_DIR) -> None:
+    """Everything the pipeline reads from paper/, checked before any job: the symbols, every
+    equation through the restricted parser, the parameters, the claims.  TranscriptionError names
+    the file and the item (equation id, key)."""
+    missing = [equation_path(str(i), paper_dir) for i in range(1, EQUATIONS + 1)
+               if not os.path.exists(equation_path(str(i), paper_dir))]
+    if missing:
+        raise TranscriptionError(f"{_rel(missing[0])}: file not found (equations (1)-({EQUATIONS}) each have a file "
+                                 "paper/equations/eqNN.yaml)")
+    load_equations(paper_dir)
+    load_parameters(paper_dir)
+    load_claims(paper_dir)

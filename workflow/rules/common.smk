@@ -3,7 +3,7 @@ import glob
 import os
 import sys
 
-from snakemake.utils import validate
+from snakemake.utils import update_config, validate
 
 # The workflow and its scripts import the grainbreak of *this* checkout (src/), whatever else is
 # installed (each script puts ../../src first on sys.path, see workflow/scripts/).
@@ -11,17 +11,47 @@ sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
 from grainbreak.derivation_names import PRINTED_USED
 from grainbreak.params import ParamError, validate_config
+from grainbreak.transcription import TranscriptionError, validate_paper
+from grainbreak.yamlio import read_yaml
 
-try:
-    validate_config(config, "config")
-except ParamError as exc:
-    sys.stderr.write(f"grainbreak: configuration error: {exc}\n")
+
+def refuse(kind, message):
+    """One line on stderr, exit code 2, before any job (and before the DAG is built)."""
+    sys.stderr.write(f"grainbreak: {kind} error: {message}\n")
     sys.exit(2)
-validate(config, "../schemas/config.schema.yaml")
+
+
+# config/config.yaml is read here with yaml.safe_load, not by a `configfile:` directive: Snakemake's
+# loader runs the Python expressions of a YTE template (a file with `__use_yte__: true`), and a
+# config file is data.  Files given with --configfile are read by Snakemake before this file runs;
+# one that is a YTE template is refused here (README, "what happens when").
+CONFIG_FILE = "config/config.yaml"
+CLI_CONFIG_FILES = [str(f) for f in (workflow.overwrite_configfiles or [])]
+for f in CLI_CONFIG_FILES:
+    with open(f, encoding="utf-8", errors="replace") as fh:
+        if "__use_yte__" in fh.read():
+            refuse("configuration", f"{f}: __use_yte__: YTE templates are not accepted (a config file is data: "
+                   "YAML mappings of numbers and names only)")
+CONFIG_LABEL = " + ".join([CONFIG_FILE] + CLI_CONFIG_FILES)
+try:
+    _base = read_yaml(CONFIG_FILE, ParamError)
+    if not isinstance(_base, dict):
+        raise ParamError(f"{CONFIG_FILE}: top level must be a mapping")
+    update_config(_base, dict(config))  # --configfile / --config values win, as with `configfile:`
+    config.clear()
+    config.update(_base)
+    validate_config(config, CONFIG_LABEL)
+except ParamError as exc:
+    refuse("configuration", exc)
 
 PAPER = "paper"
-SRC = "src/grainbreak"
+try:  # the transcription: every file parses (restricted parser, no eval), before any job
+    validate_paper(PAPER)
+except TranscriptionError as exc:
+    refuse("transcription", exc)
+validate(config, "../schemas/config.schema.yaml")
 
+SRC = "src/grainbreak"
 
 def eq_file(eid):
     return f"{PAPER}/equations/eq{int(eid):02d}.yaml"
