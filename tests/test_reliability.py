@@ -202,3 +202,40 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
           f"build: {len(reproducible(got))} artefacts byte-identical, manifest identical); incomplete outputs "
           f"refused after {refused_incomplete} of them: {interrupted_jobs}")
 
+
+# --- a changed parameter ------------------------------------------------------------------------
+
+MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_impact", "work_precision", "study_chunk",
+              "study_merge"}
+NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "mp_reference", "stress_test"}
+
+
+def planned_jobs(output: str) -> set[str]:
+    import re
+
+    return set(re.findall(r"^\s*(?:local)?rule (\w+):\s*$", output, re.M)) - {"all"}
+
+
+@pytest.mark.parametrize("edit, runs, stays", [
+    (("paper_constants:", "mu_s: 0.7", "mu_s: 0.6"), MODEL_JOBS, NOT_MODEL_JOBS),
+    (("choices:", "mu_m: 0.02", "mu_m: 0.55"), MODEL_JOBS, NOT_MODEL_JOBS),
+    (("benchmarks:", "seed: 0", "seed: 1"), {"stress_test", "work_precision"},
+     {"derive", "fig5_data", "sec3_data", "check_claims", "check_equations", "study_merge"}),
+], ids=["paper-constant", "choice", "benchmark-seed"])
+def test_a_changed_parameter_reruns_the_jobs_that_read_it(clean_build, tmp_path, edit, runs, stays):
+    """Scripts read snakemake.config; each rule names the sections it reads as a `params:` entry
+    (config_part in workflow/rules/common.smk), so that an edit re-runs exactly those jobs."""
+    from repo_copy import clone_build
+
+    work = clone_build(clean_build[0], tmp_path / "repo")
+    path = work / "config/config.yaml"
+    _, old, new = edit
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new, 1))
+    dry = snakemake(work, "-j2", "-n")
+    assert dry.returncode == 0, dry.output[-3000:]
+    jobs = planned_jobs(dry.output)
+    assert runs <= jobs, (runs - jobs, dry.output[-3000:])
+    assert not stays & jobs, stays & jobs
+    assert "manifest" in jobs

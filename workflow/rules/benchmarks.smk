@@ -29,6 +29,8 @@ rule work_precision:
         "results/logs/work_precision.log",
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        model=config_part(*MODEL, "benchmarks"),
     script:
         "../scripts/work_precision.py"
 
@@ -62,5 +64,7 @@ rule stress_test:
     conda:
         "../envs/grainbreak.yaml"
     threads: 2
+    params:
+        benchmarks=config_part("benchmarks"),
     script:
         "../scripts/stress_test.py"

@@ -53,6 +53,19 @@ validate(config, "../schemas/config.schema.yaml")
 
 SRC = "src/grainbreak"
 
+#: the sections of the config that the model reads (parameters, choices, Sec. 3, the solver)
+MODEL = ("paper_constants", "choices", "parameter_sets", "sec3", "solver")
+
+
+def config_part(*keys):
+    """The config sections a job's script reads from snakemake.config, as one canonical string: given
+    as a `params:` entry, a change of any of them re-runs the job (Snakemake sees params, not what
+    a script reads)."""
+    import json
+
+    return json.dumps({k: config.get(k) for k in keys}, sort_keys=True)
+
+
 def eq_file(eid):
     return f"{PAPER}/equations/eq{int(eid):02d}.yaml"
 

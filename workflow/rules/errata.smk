@@ -43,6 +43,8 @@ rule check_claims:
         "results/logs/check_claims.log",
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        model=config_part(*MODEL),
     script:
         "../scripts/check_claims.py"
 
@@ -64,6 +66,8 @@ rule errata_impact:
         "results/logs/errata_impact.log",
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        model=config_part(*MODEL),
     script:
         "../scripts/errata_impact.py"
 

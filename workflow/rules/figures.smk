@@ -11,6 +11,7 @@ rule fig5_data:
     conda:
         "../envs/grainbreak.yaml"
     params:
+        model=config_part(*MODEL),
         fig5=lambda wildcards: config["figures"]["fig5"],
     script:
         "../scripts/fig5_data.py"
@@ -56,6 +57,8 @@ rule sec3_data:
         fig="fig6|fig7",
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        model=config_part(*MODEL, "figures"),
     script:
         "../scripts/sec3_data.py"
 

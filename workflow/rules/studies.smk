@@ -25,6 +25,7 @@ rule study_chunk:
         mem_mb=1000,
         runtime=30,
     params:
+        model=config_part(*MODEL),
         spec=lambda wildcards: config["studies"][wildcards.study],
     script:
         "../scripts/study_chunk.py"
@@ -60,6 +61,7 @@ rule study_merge:
         mem_mb=1000,
         runtime=10,
     params:
+        model=config_part(*MODEL),
         spec=lambda wildcards: config["studies"][wildcards.study],
     script:
         "../scripts/study_merge.py"
