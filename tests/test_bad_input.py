@@ -326,3 +326,24 @@ def test_zz_tally():
     print(f"\nbad inputs: {TALLY['tried']} tried, {TALLY['refused']} refused cleanly, "
           f"{TALLY['unchanged']} with results/ unchanged")
     assert TALLY["tried"] == TALLY["refused"] == TALLY["unchanged"] == len(CASES), TALLY
+
+
+def test_yte_configfile_is_refused_but_snakemake_reads_it_first(work):
+    """A --configfile that is a YTE template is refused (exit 2, one line, results/ unchanged); but
+    Snakemake's own loader evaluates the template before the workflow runs, so its Python has run by
+    then -- a known limitation (README, "what happens when"), reported as xfail while it holds."""
+    marker = work / MARKER
+    bad = work / "hostile.yaml"
+    bad.write_text(f"__use_yte__: true\nnot_a_key:\n  ?{hostile(work)}: 1\n")
+    before = tree_state(work / "results")
+    try:
+        r = snakemake(work, "-j1", "--configfile", "hostile.yaml")
+    finally:
+        bad.unlink()
+    assert r.returncode == 2, r.output[-3000:]
+    one_line(r.stderr, ["hostile.yaml", "__use_yte__", "not accepted"], "pipeline stderr")
+    assert "rule " not in r.output and "jobid" not in r.output
+    assert tree_state(work / "results") == before
+    if marker.exists():
+        marker.unlink()
+        pytest.xfail("Snakemake's config loader ran the YTE template's Python before the workflow refused it")
