@@ -2,9 +2,8 @@
 # Thin on purpose: configuration, validation, includes and the default target.
 
 
-configfile: "config/config.yaml"
-
-
+# config/config.yaml: read (yaml.safe_load) and validated in workflow/rules/common.smk; no `configfile:`
+# directive, whose loader would run the Python of a YTE template.
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"
@@ -14,6 +13,7 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
 include: "workflow/rules/crosscheck.smk"
+include: "workflow/rules/manifest.smk"
 
 
 rule all:
@@ -28,3 +28,4 @@ rule all:
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
         rules.site.output,
+        "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

@@ -21,6 +21,7 @@ import os
 import sys
 
 from . import params as P
+from .transcription import TranscriptionError
 
 EXIT_BAD_INPUT = 2
 
@@ -259,7 +260,7 @@ def cmd_crosscheck(args):
     if args.parameter_set is not None:
         sec["parameter_set"] = args.parameter_set
     try:
-        settings = X.check_settings(dict(cfg, crosscheck=sec), "--setting")
+        settings = X.check_settings(dict(cfg, crosscheck=sec), f"{args.config} with the command line")
     except ValueError as exc:
         raise InputError(str(exc)) from None
     overrides = {}
@@ -372,7 +373,7 @@ def main(argv=None):
     except BrokenPipeError:  # output piped into head & co.: stop quietly
         sys.stderr = open(os.devnull, "w")
         return 0
-    except (InputError, P.ParamError) as exc:
+    except (InputError, P.ParamError, TranscriptionError) as exc:
         print(f"grainbreak: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except FloatingPointError as exc:

@@ -29,6 +29,8 @@ rule work_precision:
         "results/logs/work_precision.log",
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        model=config_part(*MODEL, "benchmarks"),
     script:
         "../scripts/work_precision.py"
 
@@ -55,11 +57,14 @@ rule stress_test:
         mp_code=rules.mp_reference.output[0],
         code=expand(f"{SRC}/{{m}}.py", m=["stress_test", "precision", "closedform"]),
     output:
-        "results/benchmarks/stress_test.json",
+        json="results/benchmarks/stress_test.json",
+        timing="results/benchmarks/stress_test_timing.json",
     log:
         "results/logs/stress_test.log",
     conda:
         "../envs/grainbreak.yaml"
     threads: 2
+    params:
+        benchmarks=config_part("benchmarks"),
     script:
         "../scripts/stress_test.py"
