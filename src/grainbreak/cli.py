@@ -68,9 +68,8 @@ def _fmt(x, unit=""):
     return f"{x} {unit}".strip()
 
 
-def _inputs(args):
-    """Configuration, the resolved parameter set and the choices, all validated."""
-    cfg = P.load_config(args.config)
+def _overrides(args):
+    """--params FILE, then --set NAME=VALUE (which wins), each value validated and named by its flag."""
     overrides = {}
     if args.params:
         overrides.update(load_params_file(args.params))
@@ -78,6 +77,13 @@ def _inputs(args):
     overrides.update(from_set)
     for k, v in list(overrides.items()):
         overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params")
+    return overrides
+
+
+def _inputs(args):
+    """Configuration, the resolved parameter set and the choices, all validated."""
+    cfg = P.load_config(args.config)
+    overrides = _overrides(args)
     choices = P.resolve_choices(cfg, parse_assignments(args.choice, "--choice"))
     return cfg, P.resolve(cfg, args.parameter_set, overrides), choices
 
@@ -263,14 +269,7 @@ def cmd_crosscheck(args):
         settings = X.check_settings(dict(cfg, crosscheck=sec), f"{args.config} with the command line")
     except ValueError as exc:
         raise InputError(str(exc)) from None
-    overrides = {}
-    if args.params:
-        overrides.update(load_params_file(args.params))
-    from_set = parse_assignments(args.set, "--set")
-    overrides.update(from_set)
-    for k, v in list(overrides.items()):
-        overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params")
-    p = P.resolve(cfg, settings["parameter_set"], overrides)
+    p = P.resolve(cfg, settings["parameter_set"], _overrides(args))
     if args.out:
         d = os.path.dirname(os.path.abspath(args.out))
         if not os.path.isdir(d):
