@@ -59,6 +59,46 @@ def _finite(x, what):
     return x
 
 
+def reachability(D_met, defined):
+    """The criteria of Sec. 2.2 along the loading direction.  D_met: {'tension': D, 'shear': D}, the
+    signed Delta at which each is met (defined(D) False where the formula is undefined).  Loading
+    pushes disc 4 down, so a criterion is reachable if that signed Delta is negative; |F^s| = C_S is met
+    on either sign of the shear displacement.  Works for floats and for mpmath numbers alike."""
+    crit = {}
+    for name, D in D_met.items():
+        if name == "shear" and defined(D):
+            D = -abs(D)
+        if defined(D) and D < 0:
+            crit[name] = {"reachable": True, "Delta_b": -D, "reason": ""}
+            continue
+        if name == "tension":
+            why = ("the 3-2 contact closes (compression) under loading: K1e > 0" if defined(D)
+                   else "the 3-2 contact keeps zero normal displacement under loading: K1e = 0")
+        else:
+            why = "the 4-3 shear displacement stays zero"
+        crit[name] = {"reachable": False, "Delta_b": None, "reason": why}
+    crit["moment"] = {"reachable": False, "Delta_b": None,
+                      "reason": "no relative rotation before breakage in the paper's kinematics (omega = 0, (23))"}
+    return crit
+
+
+def governing(out: Breakage, k_pre):
+    """The governing criterion of out.criteria (the first met) into out; its Delta_b, or None (status
+    'unreachable') when no criterion is met along the loading."""
+    crit = out.criteria
+    reachable = {k: v["Delta_b"] for k, v in crit.items() if v["reachable"]}
+    if not reachable:
+        out.status = "unreachable"
+        return None
+    criterion = min(reachable, key=reachable.get)
+    Db = reachable[criterion]
+    out.criterion, out.Delta_b, out.F_b = criterion, Db, k_pre * Db
+    for other in reachable:
+        if other != criterion:
+            crit[other]["reason"] = f"met after the {criterion} criterion"
+    return Db
+
+
 def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakage:
     """Breakage point of parameter set p with the functions of generated module `mod`.
 
@@ -74,36 +114,12 @@ def evaluate(mod, p: dict, choices: dict, equations: str = "derived") -> Breakag
     K2e = _finite(_call(mod, "K2e", p), "K2e")
     p = {**p, "K1e": K1e, "K2e": K2e}  # printed forms are written in terms of K1e, K2e
     k_pre = _finite(_call(mod, "k_pre", p), "F/Delta") * scale
-    crit = {}
-    # Loading pushes disc 4 down: the signed Delta decreases from 0.  A criterion is reachable if
-    # the signed Delta at which it is met is negative.
-    for name in ("tension", "shear"):
-        D = _call(mod, f"Delta_b_{name}", p) / scale
-        if name == "shear":
-            D = -abs(D)  # |F^s| = C_S: met on either sign of the shear displacement
-        if math.isfinite(D) and D < 0:
-            crit[name] = {"reachable": True, "Delta_b": -D, "reason": ""}
-            continue
-        if name == "tension":
-            why = ("the 3-2 contact closes (compression) under loading: K1e > 0" if math.isfinite(D)
-                   else "the 3-2 contact keeps zero normal displacement under loading: K1e = 0")
-        else:
-            why = "the 4-3 shear displacement stays zero"
-        crit[name] = {"reachable": False, "Delta_b": None, "reason": why}
-    crit["moment"] = {"reachable": False, "Delta_b": None,
-                      "reason": "no relative rotation before breakage in the paper's kinematics (omega = 0, (23))"}
-    reachable = {k: v["Delta_b"] for k, v in crit.items() if v["reachable"]}
+    crit = reachability({n: _call(mod, f"Delta_b_{n}", p) / scale for n in ("tension", "shear")}, math.isfinite)
     key = f"{choices['theta_b_energy']}__{choices['broken_contact_tension']}"
     out = Breakage(equations, K1e, K2e, k_pre, None, None, None, None, None, criteria=crit, choices=dict(choices))
-    if not reachable:
-        out.status = "unreachable"
+    Db = governing(out, k_pre)
+    if Db is None:
         return out
-    criterion = min(reachable, key=reachable.get)
-    Db = reachable[criterion]
-    out.criterion, out.Delta_b, out.F_b = criterion, Db, k_pre * Db
-    for other in reachable:
-        if other != criterion:
-            crit[other]["reason"] = f"met after the {criterion} criterion"
     # --- energy balance (38)-(41) --------------------------------------------------------
     if f"theta_quad_a__{key}" in mod.FUNCTIONS:
         a = _call(mod, f"theta_quad_a__{key}", p)

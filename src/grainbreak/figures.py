@@ -44,6 +44,16 @@ def _reproducible(fig):
             "png": {"metadata": {"Software": "grainbreak"}}}
 
 
+def _save(fig, pdf_path, png_path, dpi):
+    """PDF and PNG of a figure, without dates or hash salts (byte-reproducible), then closed."""
+    import matplotlib.pyplot as plt
+
+    meta = _reproducible(fig)
+    fig.savefig(pdf_path, **meta["pdf"])
+    fig.savefig(png_path, dpi=dpi, **meta["png"])
+    plt.close(fig)
+
+
 def plot_fig5(data, pdf_path, png_path):
     import matplotlib
 
@@ -73,10 +83,7 @@ def plot_fig5(data, pdf_path, png_path):
     fig.text(0.01, 0.01, textwrap.fill(data["note"], 150) + f"\nChoices: {data['choices']}", fontsize=5.5,
              va="bottom")
     fig.tight_layout(rect=(0, 0.06, 1, 1))
-    meta = _reproducible(fig)
-    fig.savefig(pdf_path, **meta["pdf"])
-    fig.savefig(png_path, dpi=150, **meta["png"])
-    plt.close(fig)
+    _save(fig, pdf_path, png_path, dpi=150)
 
 
 # ------------------------------------------------------------------- Figs. 6 and 7 (Sec. 3)
@@ -159,10 +166,7 @@ def plot_sec3(data, pdf_path, png_path):
              f"eps1 of (44): {sec3['eps1_sign']}. The original curves are not available (no figure images).",
              fontsize=6, va="bottom")
     fig.tight_layout(rect=(0, 0.07, 1, 0.95))
-    meta = _reproducible(fig)
-    fig.savefig(pdf_path, **meta["pdf"])
-    fig.savefig(png_path, dpi=150, **meta["png"])
-    plt.close(fig)
+    _save(fig, pdf_path, png_path, dpi=150)
 
 
 def plot_work_precision(data, pdf_path, png_path):
@@ -201,10 +205,7 @@ def plot_work_precision(data, pdf_path, png_path):
     fig.text(0.01, 0.01, f"Vectorized closed form: {thr['sets_per_s']:.3g} breakage points per second "
              f"({thr['n']} sets). Timings vary between runs and machines (2 cores here).", fontsize=7)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
-    meta = _reproducible(fig)
-    fig.savefig(pdf_path, **meta["pdf"])
-    fig.savefig(png_path, dpi=150, **meta["png"])
-    plt.close(fig)
+    _save(fig, pdf_path, png_path, dpi=150)
 
 
 def plot_study(name, study, rows, curves, pdf_path, png_path):
@@ -261,10 +262,7 @@ def plot_study(name, study, rows, curves, pdf_path, png_path):
         ax.legend(fontsize=7)
     fig.suptitle(title, fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.94))
-    meta = _reproducible(fig)
-    fig.savefig(pdf_path, **meta["pdf"])
-    fig.savefig(png_path, dpi=130, **meta["png"])
-    plt.close(fig)
+    _save(fig, pdf_path, png_path, dpi=130)
 
 
 def plot_crosscheck(rec, pdf_path, png_path):
@@ -312,7 +310,4 @@ def plot_crosscheck(rec, pdf_path, png_path):
     bx.legend(fontsize=7, loc="lower left")
     bx.set_title("Relative difference (the first increments: start-up transient)", fontsize=9)
     fig.tight_layout()
-    meta = _reproducible(fig)
-    fig.savefig(pdf_path, **meta["pdf"])
-    fig.savefig(png_path, dpi=150, **meta["png"])
-    plt.close(fig)
+    _save(fig, pdf_path, png_path, dpi=150)

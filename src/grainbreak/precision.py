@@ -5,13 +5,12 @@ into plain mpmath Python with sympy's MpmathPrinter (after the same common-subex
 elimination as grainbreak.codegen); `mp_module(json_path, py_path)` loads that file and regenerates
 it only when the artefact's hash changed, so later runs need no sympy.
 
-`reference_breakage(p, choices)` mirrors the logic of closedform.evaluate (criteria reachable along
-the loading direction, the governing one, the roots of the theta_b quadratic, F_after) in mpmath at
-mp.dps = 50 and returns a closedform.Breakage whose numbers are mpmath.mpf.
-
-closedform.evaluate cannot be reused as is: its `_call` converts every argument to numpy.float64
-and every result to float, and it uses math.sqrt; the mirror below is tested against it at float
-level (tests/test_precision.py).
+`reference_breakage(p, choices)` follows closedform.evaluate in mpmath at mp.dps = 50 and returns a
+closedform.Breakage whose numbers are mpmath.mpf: the criteria reachable along the loading direction
+and the governing one come from the same closedform.reachability / governing; the roots of the
+theta_b quadratic and F_after are mirrored here, because closedform.evaluate's `_call` converts every
+argument to numpy.float64 and every result to float and it uses math.sqrt.  The mirror is tested
+against it at float level (tests/test_precision.py).
 """
 
 from __future__ import annotations
@@ -25,7 +24,7 @@ import sys
 import mpmath
 
 from .artefacts import REPO
-from .closedform import Breakage
+from .closedform import Breakage, governing, reachability
 
 DPS = 50
 DEFAULT_JSON = os.path.join(REPO, "results", "derivation", "derivation.json")
@@ -137,33 +136,11 @@ def reference_breakage(p: dict, choices: dict, mod=None, dps: int = DPS) -> Brea
         if k_pre is None:
             out.status = "singular"
             return out
-        crit = {}
-        for name in ("tension", "shear"):
-            D = _call(mod, f"Delta_b_{name}", p)
-            if name == "shear" and D is not None:
-                D = -abs(D)
-            if D is not None and D < 0:
-                crit[name] = {"reachable": True, "Delta_b": -D, "reason": ""}
-                continue
-            if name == "tension":
-                why = ("the 3-2 contact closes (compression) under loading: K1e > 0" if D is not None
-                       else "the 3-2 contact keeps zero normal displacement under loading: K1e = 0")
-            else:
-                why = "the 4-3 shear displacement stays zero"
-            crit[name] = {"reachable": False, "Delta_b": None, "reason": why}
-        crit["moment"] = {"reachable": False, "Delta_b": None,
-                          "reason": "no relative rotation before breakage in the paper's kinematics (omega = 0, (23))"}
-        out.criteria = crit
-        reachable = {k: v["Delta_b"] for k, v in crit.items() if v["reachable"]}
-        if not reachable:
-            out.status = "unreachable"
+        out.criteria = reachability({n: _call(mod, f"Delta_b_{n}", p) for n in ("tension", "shear")},
+                                    lambda D: D is not None)
+        Db = governing(out, k_pre)
+        if Db is None:
             return out
-        criterion = min(reachable, key=reachable.get)
-        Db = reachable[criterion]
-        out.criterion, out.Delta_b, out.F_b = criterion, Db, k_pre * Db
-        for other in reachable:
-            if other != criterion:
-                crit[other]["reason"] = f"met after the {criterion} criterion"
         key = f"{choices['theta_b_energy']}__{choices['broken_contact_tension']}"
         if f"theta_quad_a__{key}" in mod.FUNCTIONS:
             a = _call(mod, f"theta_quad_a__{key}", p)
