@@ -1,8 +1,32 @@
 """grainbreak: executable re-derivation of Liu, Liu, Chen & Fu (2015), CJGE 37(2):276-283.
 
-Modules (one per concept): geometry, contact, parsing, derivation, codegen, params, closedform,
-printed, units, eqcheck, claims, figures, report, cli.  See docs/glossary.md for the map from code
-names to the paper's symbols and equation numbers.
+The package map (the one map; README and docs/glossary.md point here).  Layers, top to bottom; a
+module imports only from its own layer's package and from the layers below (the import-linter
+contract in pyproject.toml, run by tests/test_architecture.py):
+
+    cli        the `grainbreak` command line: breakage, curve, crosscheck
+    config     the configuration: schema (typed models; the JSON schema is generated from them),
+               validate (one-line errors, defaults filled in)
+    outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
+               report_html (the errata report), site (results/report.html), studies (parameter
+               studies), manifest (reproducible bytes, the one list of timing files)
+    audit      check (driver), references, compare, correction, context, indices, numeric (the
+               equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
+    verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
+               (engine, compare: the LAMMPS cross-check)
+    generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
+    paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)
+    solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one
+               contact-mode classification), assembly, newton, incremental, event_model, events,
+               results                                                   [never imports sympy]
+    symbolic   symbols, parsing (restricted parser), derivation, codegen (numpy and mpmath code)
+    model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
+               table, Sec. 4 rules), choices, sweeps, homogenization (Sec. 3)  [never imports sympy]
+    core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy
+
+`paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
+subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the
+paper's symbols and equation numbers in docs/glossary.md.
 """
 
 __version__ = "0.1.0"

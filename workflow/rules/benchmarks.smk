@@ -2,6 +2,7 @@ rule mp_reference:
     """The derived functions in mpmath: the 50-digit reference through the same equations."""
     input:
         rules.derive.output.json,
+        code=code("mp_reference.py"),
     output:
         "results/derivation/closed_form_mp.py",
     log:
@@ -16,12 +17,8 @@ rule work_precision:
     """Run time against error: closed form, event-driven path, fixed-step solver (timings)."""
     input:
         derived=rules.derive.output.code,
-        derivation=rules.derive.output.json,
         mp_code=rules.mp_reference.output[0],
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=["benchmark", "events", "solver", "closedform", "precision"],
-        ),
+        code=code("work_precision.py"),
     output:
         csv="results/benchmarks/work_precision.csv",
         json="results/benchmarks/work_precision.json",
@@ -30,7 +27,16 @@ rule work_precision:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        model=config_part(*MODEL, "benchmarks"),
+        config=job_config(
+            *MODEL,
+            "benchmarks.throughput_n",
+            "benchmarks.work_precision_set",
+            "benchmarks.fixed_step_order_set",
+            sets=[
+                config["benchmarks"]["work_precision_set"],
+                config["benchmarks"]["fixed_step_order_set"],
+            ],
+        ),
     script:
         "../scripts/work_precision.py"
 
@@ -39,6 +45,7 @@ rule fig_work_precision:
     """The log-log plot of error against run time."""
     input:
         "results/benchmarks/work_precision.json",
+        code=code("fig_work_precision.py"),
     output:
         pdf="results/benchmarks/work_precision.pdf",
         png="results/benchmarks/work_precision.png",
@@ -53,9 +60,9 @@ rule fig_work_precision:
 rule stress_test:
     """float64 against the 50-digit reference over 12 decades of every stiffness ratio, with edges."""
     input:
-        derivation=rules.derive.output.json,
+        derived=rules.derive.output.code,
         mp_code=rules.mp_reference.output[0],
-        code=expand(f"{SRC}/{{m}}.py", m=["stress_test", "precision", "closedform"]),
+        code=code("stress_test.py"),
     output:
         json="results/benchmarks/stress_test.json",
         timing="results/benchmarks/stress_test_timing.json",
@@ -65,6 +72,12 @@ rule stress_test:
         "../envs/grainbreak.yaml"
     threads: 2
     params:
-        benchmarks=config_part("benchmarks"),
+        config=job_config(
+            *MODEL,
+            "benchmarks.stress_test_n",
+            "benchmarks.seed",
+            "benchmarks.stress_test_sets",
+            sets=config["benchmarks"]["stress_test_sets"],
+        ),
     script:
         "../scripts/stress_test.py"

@@ -1,96 +1,112 @@
-# Configuration checks that run when the workflow is parsed, i.e. before any job.
+# Configuration checks that run when the workflow is parsed, i.e. before any job; the helpers that
+# derive each rule's code inputs (from its script's imports) and config params (what it reads).
 import glob
+import json
 import os
 import sys
 
-from snakemake.utils import update_config, validate
+from snakemake.utils import update_config
 
 # The workflow and its scripts import the grainbreak of *this* checkout (src/), whatever else is
 # installed (each script puts ../../src first on sys.path, see workflow/scripts/).
 sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
-from grainbreak.derivation_names import PRINTED_USED
-from grainbreak.params import ParamError, validate_config
-from grainbreak.transcription import TranscriptionError, validate_paper
-from grainbreak.yamlio import read_yaml
+from grainbreak.audit.claims import load_claims
+from grainbreak.config.validate import validate_config
+from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
+from grainbreak.core.imports import closure
+from grainbreak.core.yamlio import read_yaml
+from grainbreak.model.parameters import figure_sets
+from grainbreak.paper.printed import USED as PRINTED_USED
+from grainbreak.paper.transcription import validate_paper
 
 
-def refuse(kind, message):
+def refuse(exc):
     """One line on stderr, exit code 2, before any job (and before the DAG is built)."""
-    sys.stderr.write(f"grainbreak: {kind} error: {message}\n")
-    sys.exit(2)
+    sys.stderr.write(report_line(exc) + "\n")
+    sys.exit(exc.exit_code)
 
 
 # config/config.yaml is read here with yaml.safe_load, not by a `configfile:` directive: Snakemake's
 # loader runs the Python expressions of a YTE template (a file with `__use_yte__: true`), and a
 # config file is data.  Files given with --configfile are read by Snakemake before this file runs;
-# one that is a YTE template is refused here (README, "what happens when").
+# one that is a YTE template is refused here (README, "what happens when").  The validated config
+# (grainbreak.config: types, ranges, defaults declared once, in grainbreak.config.schema) replaces
+# `config`, with every default filled in.
 CONFIG_FILE = "config/config.yaml"
 CLI_CONFIG_FILES = [str(f) for f in (workflow.overwrite_configfiles or [])]
-for f in CLI_CONFIG_FILES:
-    with open(f, encoding="utf-8", errors="replace") as fh:
-        if "__use_yte__" in fh.read():
-            refuse("configuration", f"{f}: __use_yte__: YTE templates are not accepted (a config file is data: "
-                   "YAML mappings of numbers and names only)")
 CONFIG_LABEL = " + ".join([CONFIG_FILE] + CLI_CONFIG_FILES)
 try:
-    _base = read_yaml(CONFIG_FILE, ParamError)
-    if not isinstance(_base, dict):
-        raise ParamError(f"{CONFIG_FILE}: top level must be a mapping")
-    update_config(_base, dict(config))  # --configfile / --config values win, as with `configfile:`
+    for f in CLI_CONFIG_FILES:
+        with open(f, encoding="utf-8", errors="replace") as fh:
+            if "__use_yte__" in fh.read():
+                raise ConfigError(f"{f}: __use_yte__: YTE templates are not accepted (a config file is data: "
+                                  "YAML mappings of numbers and names only)")
+    _raw = read_yaml(CONFIG_FILE, ConfigError)
+    if not isinstance(_raw, dict):
+        raise ConfigError(f"{CONFIG_FILE}: top level must be a mapping")
+    update_config(_raw, dict(config))  # --configfile / --config values win, as with `configfile:`
+    _validated = validate_config(_raw, CONFIG_LABEL)
     config.clear()
-    config.update(_base)
-    validate_config(config, CONFIG_LABEL)
-except ParamError as exc:
-    refuse("configuration", exc)
+    config.update(_validated)
+except GrainbreakError as exc:
+    refuse(exc)
 
 PAPER = "paper"
 try:  # the transcription: every file parses (restricted parser, no eval), before any job
     validate_paper(PAPER)
-except TranscriptionError as exc:
-    refuse("transcription", exc)
-validate(config, "../schemas/config.schema.yaml")
-
-SRC = "src/grainbreak"
-
-#: the sections of the config that the model reads (parameters, choices, Sec. 3, the solver)
-MODEL = ("paper_constants", "choices", "parameter_sets", "sec3", "solver")
+    load_claims(PAPER)
+except GrainbreakError as exc:
+    refuse(exc)
 
 
-def config_part(*keys):
-    """The config sections a job's script reads from snakemake.config, as one canonical string: given
-    as a `params:` entry, a change of any of them re-runs the job (Snakemake sees params, not what
-    a script reads)."""
-    import json
+def code(script):
+    """A rule's code inputs: the source files of every grainbreak module its script imports,
+    directly or not (grainbreak.core.imports: read from the imports, never typed by hand)."""
+    return closure([os.path.join(workflow.basedir, "workflow", "scripts", script)])
 
-    return json.dumps({k: config.get(k) for k in keys}, sort_keys=True)
+
+def job_config(*paths, sets=()):
+    """The part of the config a rule's script reads, as one canonical string: a params entry
+    `config`, so that an edit of it re-runs the job and an edit of anything else does not
+    (Snakemake sees params, not what a script reads; grainbreak.core.jobs gives it to the script).
+    paths: top-level sections, or `section.member` for one member; sets: the parameter sets."""
+    out = {}
+    for path in paths:
+        head, _, member = path.partition(".")
+        if member:
+            out.setdefault(head, {})[member] = config[head][member]
+        else:
+            out[head] = config[head]
+    if sets:
+        out["parameter_sets"] = {n: config["parameter_sets"][n] for n in dict.fromkeys(sets)}
+    return json.dumps(out, sort_keys=True)
+
+
+#: the model's inputs, read by every rule that resolves a parameter set
+MODEL = ("paper_constants", "choices")
+FIGURES = ("figures.fig5", "figures.fig6", "figures.fig7")
 
 
 def eq_file(eid):
     return f"{PAPER}/equations/eq{int(eid):02d}.yaml"
 
 
-STUDIES = sorted((config.get("studies") or {}).keys())
+STUDIES = sorted(config["studies"])
 
 
 def study_chunks(wildcards):
     """The chunk files of one parameter study (config studies.<name>.chunks); none for a study of
     one chunk, which the merge job evaluates itself (one job instead of two)."""
-    n = config["studies"][wildcards.study].get("chunks", 1)
+    n = config["studies"][wildcards.study]["chunks"]
     if n == 1:
         return []
     return [f"results/studies/{wildcards.study}/chunks/{i}.json" for i in range(n)]
 
 
-def crosscheck_settings():
-    """The crosscheck section with its defaults (validated above)."""
-    from grainbreak.crosscheck import check_settings
-
-    return check_settings(config, "config")
-
-
-def crosscheck_params():
-    """The 14 model parameters of the crosscheck parameter set."""
-    from grainbreak.params import resolve
-
-    return resolve(config, crosscheck_settings()["parameter_set"])
+def study_config(wildcards):
+    """What a study's jobs read: its entry, the model, its base set; the solver where its route is
+    not the closed form, Sec. 3 where it draws stress-strain curves."""
+    st = config["studies"][wildcards.study]
+    extra = (("solver",) if st["route"] != "closed" else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
+    return job_config(*MODEL, f"studies.{wildcards.study}", *extra, sets=[st["base"]])

@@ -2,12 +2,9 @@
 
 
 rule crosscheck_lammps:
-    """The six-disc assembly in LAMMPS against grainbreak.solver: results/crosscheck/lammps.json."""
+    """The six-disc assembly in LAMMPS against the incremental solver: results/crosscheck/lammps.json."""
     input:
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=["crosscheck", "solver", "events", "contact", "geometry", "params"],
-        ),
+        code=code("crosscheck_lammps.py"),
     output:
         "results/crosscheck/lammps.json",
     log:
@@ -18,8 +15,7 @@ rule crosscheck_lammps:
         mem_mb=1000,
         runtime=10,
     params:
-        settings=lambda wildcards: crosscheck_settings(),
-        model=lambda wildcards: crosscheck_params(),
+        config=job_config(*MODEL, "crosscheck", sets=[config["crosscheck"]["parameter_set"]]),
     script:
         "../scripts/crosscheck_lammps.py"
 
@@ -28,7 +24,7 @@ rule crosscheck_figure:
     """F(Delta) of LAMMPS and the solver on one figure, and their relative difference."""
     input:
         "results/crosscheck/lammps.json",
-        code=f"{SRC}/figures.py",
+        code=code("crosscheck_figure.py"),
     output:
         pdf="results/crosscheck/lammps.pdf",
         png="results/crosscheck/lammps.png",

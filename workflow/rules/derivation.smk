@@ -1,18 +1,7 @@
 rule derive:
     """Symbolic derivation from geometry and contact laws; numerical code generated from it."""
     input:
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "geometry",
-                "contact",
-                "derivation",
-                "codegen",
-                "symbols",
-                "parsing",
-                "artefacts",
-            ],
-        ),
+        code=code("derive.py"),
     output:
         json="results/derivation/derivation.json",
         tex="results/derivation/derivation.tex",
@@ -30,19 +19,7 @@ rule printed_closed_form:
     input:
         equations=[eq_file(e) for e in PRINTED_USED],
         symbols=f"{PAPER}/symbols.yaml",
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "printed",
-                "transcription",
-                "yamlio",
-                "derivation",
-                "codegen",
-                "symbols",
-                "parsing",
-                "artefacts",
-            ],
-        ),
+        code=code("printed.py"),
     output:
         json="results/paper/printed.json",
         tex="results/paper/printed.tex",

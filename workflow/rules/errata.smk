@@ -4,18 +4,7 @@ rule check_equations:
         equations=sorted(glob.glob(f"{PAPER}/equations/eq*.yaml")),
         symbols=f"{PAPER}/symbols.yaml",
         derivation=rules.derive.output.json,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "eqcheck",
-                "audit",
-                "units",
-                "transcription",
-                "yamlio",
-                "parsing",
-                "contact",
-            ],
-        ),
+        code=code("check_equations.py"),
     output:
         "results/errata/checks.json",
     log:
@@ -33,10 +22,7 @@ rule check_claims:
         claims=f"{PAPER}/claims.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=["claims", "closedform", "params", "yamlio", "homogenization"],
-        ),
+        code=code("check_claims.py"),
     output:
         "results/errata/claims.json",
     log:
@@ -44,7 +30,7 @@ rule check_claims:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        model=config_part(*MODEL),
+        config=job_config(*MODEL, *FIGURES, "sec3", sets=figure_sets(config)),
     script:
         "../scripts/check_claims.py"
 
@@ -54,12 +40,10 @@ rule errata_impact:
     input:
         checks="results/errata/checks.json",
         parameters=f"{PAPER}/parameters.yaml",
+        symbols=f"{PAPER}/symbols.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=["audit", "closedform", "params", "yamlio", "homogenization"],
-        ),
+        code=code("errata_impact.py"),
     output:
         "results/errata/impact.json",
     log:
@@ -67,7 +51,7 @@ rule errata_impact:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        model=config_part(*MODEL),
+        config=job_config(*MODEL, *FIGURES, "sec3", sets=figure_sets(config)),
     script:
         "../scripts/errata_impact.py"
 
@@ -84,7 +68,7 @@ rule errata_report:
         work_precision="results/benchmarks/work_precision.json",
         work_precision_png="results/benchmarks/work_precision.png",
         stress_test="results/benchmarks/stress_test.json",
-        code=f"{SRC}/report.py",
+        code=code("errata_report.py"),
     output:
         json="results/errata/errata.json",
         md="results/errata/errata.md",

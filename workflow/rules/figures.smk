@@ -3,7 +3,7 @@ rule fig5_data:
     input:
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(f"{SRC}/{{m}}.py", m=["closedform", "figures", "params", "yamlio"]),
+        code=code("fig5_data.py"),
     output:
         "results/data/fig5.json",
     log:
@@ -11,8 +11,9 @@ rule fig5_data:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        model=config_part(*MODEL),
-        fig5=lambda wildcards: config["figures"]["fig5"],
+        config=job_config(
+            *MODEL, "figures.fig5", sets=[config["figures"]["fig5"]["parameter_set"]]
+        ),
     script:
         "../scripts/fig5_data.py"
 
@@ -21,6 +22,7 @@ rule fig5:
     """Fig. 5: force-displacement, derived vs printed closed forms."""
     input:
         "results/data/fig5.json",
+        code=code("fig5.py"),
     output:
         pdf="results/figures/fig5.pdf",
         png="results/figures/fig5.png",
@@ -37,18 +39,7 @@ rule sec3_data:
     input:
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "closedform",
-                "figures",
-                "params",
-                "yamlio",
-                "solver",
-                "homogenization",
-                "contact",
-            ],
-        ),
+        code=code("sec3_data.py"),
     output:
         "results/data/{fig}.json",
     log:
@@ -58,7 +49,13 @@ rule sec3_data:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        model=config_part(*MODEL, "figures"),
+        config=lambda wildcards: job_config(
+            *MODEL,
+            f"figures.{wildcards.fig}",
+            "solver",
+            "sec3",
+            sets=config["figures"][wildcards.fig]["parameter_sets"],
+        ),
     script:
         "../scripts/sec3_data.py"
 
@@ -67,6 +64,7 @@ rule fig6:
     """Fig. 6: alpha varied; stress-strain and volumetric strain."""
     input:
         "results/data/fig6.json",
+        code=code("fig6.py"),
     output:
         pdf="results/figures/fig6.pdf",
         png="results/figures/fig6.png",
@@ -82,6 +80,7 @@ rule fig7:
     """Fig. 7: beta varied; stress-strain and volumetric strain."""
     input:
         "results/data/fig7.json",
+        code=code("fig7.py"),
     output:
         pdf="results/figures/fig7.pdf",
         png="results/figures/fig7.png",

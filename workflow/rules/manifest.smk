@@ -3,7 +3,7 @@ rule manifest:
     Its inputs are every other target of `rule all` (read when the DAG is built), so it runs last."""
     input:
         targets=lambda wildcards: [f for f in rules.all.input if f != "results/manifest.json"],
-        code=f"{SRC}/manifest.py",
+        code=code("manifest.py"),
     output:
         "results/manifest.json",
     log:

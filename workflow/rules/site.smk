@@ -8,7 +8,7 @@ rule site:
         study_png=expand("results/studies/{study}/figure.png", study=STUDIES),
         study_summary=expand("results/studies/{study}/summary.json", study=STUDIES),
         notebook="results/notebook/notebook.html",
-        code=f"{SRC}/report.py",
+        code=code("site.py"),
     output:
         "results/report.html",
     log:

@@ -2,17 +2,7 @@ rule study_chunk:
     """One chunk of a parameter study (its config entry is a param: editing it re-runs it)."""
     input:
         derived=rules.derive.output.code,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "studies",
-                "closedform",
-                "events",
-                "solver",
-                "homogenization",
-                "params",
-            ],
-        ),
+        code=code("study_chunk.py"),
     output:
         "results/studies/{study}/chunks/{chunk}.json",
     log:
@@ -25,8 +15,7 @@ rule study_chunk:
         mem_mb=1000,
         runtime=30,
     params:
-        model=config_part(*MODEL),
-        spec=lambda wildcards: config["studies"][wildcards.study],
+        config=study_config,
     script:
         "../scripts/study_chunk.py"
 
@@ -36,18 +25,7 @@ rule study_merge:
     input:
         chunks=study_chunks,
         derived=rules.derive.output.code,
-        code=expand(
-            f"{SRC}/{{m}}.py",
-            m=[
-                "studies",
-                "figures",
-                "closedform",
-                "events",
-                "solver",
-                "homogenization",
-                "params",
-            ],
-        ),
+        code=code("study_merge.py"),
     output:
         csv="results/studies/{study}/data.csv",
         summary="results/studies/{study}/summary.json",
@@ -61,7 +39,6 @@ rule study_merge:
         mem_mb=1000,
         runtime=10,
     params:
-        model=config_part(*MODEL),
-        spec=lambda wildcards: config["studies"][wildcards.study],
+        config=study_config,
     script:
         "../scripts/study_merge.py"

@@ -2,23 +2,26 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
+
 import os
 
-from grainbreak import audit, derivation, eqcheck, transcription
+from grainbreak.audit.check import run
+from grainbreak.audit.conventions import extra_entries
+from grainbreak.core.jsonio import write_json
+from grainbreak.paper import transcription
+from grainbreak.symbolic import derivation
 
 paper_dir = os.path.dirname(os.path.abspath(snakemake.input.symbols))
 eqs = transcription.load_equations(paper_dir)
 derived = derivation.load(snakemake.input.derivation)
-entries = eqcheck.run(eqs, derived, transcription.load_symbols(paper_dir))
-entries += audit.extra_entries(derived)
-out = {
+entries = run(eqs, derived, transcription.load_symbols(paper_dir))
+entries += extra_entries(derived)
+write_json(snakemake.output[0], {
     "entries": [e.to_dict() for e in entries],
     "transcription_notes": {eid: eq.transcription_notes for eid, eq in eqs.items()},
     "equations_latex": {eid: eq.latex.strip() for eid, eq in eqs.items()},
-}
-with open(snakemake.output[0], "w") as fh:
-    json.dump(out, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+})

@@ -2,16 +2,14 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
-import os
+from grainbreak.core.jobs import start
 
-from grainbreak import crosscheck
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-rec = crosscheck.crosscheck(dict(snakemake.params.model), dict(snakemake.params.settings))
-tmp = snakemake.output[0] + ".tmp"
-with open(tmp, "w") as fh:
-    json.dump(rec, fh, indent=1, sort_keys=True)
-    fh.write("\n")
-os.replace(tmp, snakemake.output[0])
+from grainbreak.core.jsonio import write_json
+from grainbreak.model.parameters import resolve
+from grainbreak.verify.lammps.compare import crosscheck
+
+settings = cfg["crosscheck"]
+write_json(snakemake.output[0], crosscheck(resolve(cfg, settings["parameter_set"]), settings))

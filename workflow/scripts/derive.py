@@ -2,11 +2,14 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-from grainbreak import artefacts, codegen, derivation
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
+
+from grainbreak.generated.cache import derivation_inputs, inputs_key
+from grainbreak.symbolic import codegen, derivation
 
 der = derivation.derive()
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
-codegen.generate(snakemake.output.json, snakemake.output.code,
-                 key=artefacts.inputs_key(artefacts.derivation_inputs()))
+codegen.generate(snakemake.output.json, snakemake.output.code, key=inputs_key(derivation_inputs()))

@@ -2,34 +2,35 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+cfg = start(snakemake)  # the rule's log, its part of the config
 
 import json
 import os
 
-from grainbreak import audit, codegen, params, transcription
-from grainbreak.eqcheck import Entry
+from grainbreak.audit.entry import Entry
+from grainbreak.audit.impact import impacts
+from grainbreak.audit.parameters import parameter_entries
+from grainbreak.audit.sec3 import sec3_entries
+from grainbreak.core.jsonio import write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.model.parameters import resolve_choices
+from grainbreak.paper.transcription import load_parameters, load_symbols
 
-cfg = snakemake.config
 checks = json.load(open(snakemake.input.checks))
 entries = [Entry(**e) for e in checks["entries"]]
 paper_dir = os.path.dirname(os.path.abspath(snakemake.input.parameters))
-extra = audit.parameter_entries(transcription.load_parameters(paper_dir), cfg)
-summary = audit.impacts(
-    entries + extra,
-    codegen.load_module(snakemake.input.derived, "derived_cf"),
-    codegen.load_module(snakemake.input.printed, "printed_cf"),
-    cfg,
-    params.resolve_choices(cfg),
-)
-derived_mod = codegen.load_module(snakemake.input.derived, "derived_cf2")
-sec3 = audit.sec3_entries(derived_mod, cfg, params.resolve_choices(cfg))
-out = {
+printed_params = load_parameters(paper_dir)
+extra = parameter_entries(printed_params, cfg)
+derived_mod, printed_mod = load_module(snakemake.input.derived), load_module(snakemake.input.printed)
+choices = resolve_choices(cfg)
+summary = impacts(entries + extra, derived_mod, printed_mod, cfg, choices, printed_params, load_symbols(paper_dir))
+sec3 = sec3_entries(derived_mod, cfg, choices)
+write_json(snakemake.output[0], {
     "impact": {f"{e.id}/{e.item}": e.impact for e in entries if e.impact},
     "changes_figure": {f"{e.id}/{e.item}": e.changes_figure for e in entries if e.changes_figure},
     "extra_entries": [e.to_dict() for e in extra + sec3],
     "summary": summary,
-}
-with open(snakemake.output[0], "w") as fh:
-    json.dump(out, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+})

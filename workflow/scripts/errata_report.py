@@ -2,11 +2,17 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import json
 
-from grainbreak import report
+from grainbreak.core.jsonio import write_json, write_text
+from grainbreak.outputs import report
+from grainbreak.outputs.report_html import to_html
+from grainbreak.outputs.report_md import to_markdown
 
 checks = json.load(open(snakemake.input.checks))
 impact = json.load(open(snakemake.input.impact))
@@ -20,10 +26,6 @@ bench = {"work_precision": json.load(open(snakemake.input.work_precision)),
          "stress_test": json.load(open(snakemake.input.stress_test))}
 rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json.load(open(snakemake.input.fig5)),
                    checks["equations_latex"], sec3_figs, bench)
-with open(snakemake.output.json, "w") as fh:
-    json.dump(rep, fh, indent=1, sort_keys=True)
-    fh.write("\n")
-with open(snakemake.output.md, "w") as fh:
-    fh.write(report.to_markdown(rep))
-with open(snakemake.output.html, "w") as fh:
-    fh.write(report.to_html(rep))
+write_json(snakemake.output.json, rep)
+write_text(snakemake.output.md, to_markdown(rep))
+write_text(snakemake.output.html, to_html(rep))

@@ -2,21 +2,17 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
+from grainbreak.core.jobs import start
 
-from grainbreak import codegen, params
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-cfg = snakemake.config
+from grainbreak.core.jsonio import write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.model.parameters import resolve, resolve_choices
+from grainbreak.outputs.figdata import fig5_data
+
 fig = cfg["figures"]["fig5"]
-p = params.resolve(cfg, fig["parameter_set"])
-choices = params.resolve_choices(cfg)
-from grainbreak.figures import fig5_data
-
-data = fig5_data(codegen.load_module(snakemake.input.derived, "derived_cf"),
-                 codegen.load_module(snakemake.input.printed, "printed_cf"),
-                 p, choices, fig.get("delta_max_over_delta_b", 1.25))
-with open(snakemake.output[0], "w") as fh:
-    json.dump(data, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+data = fig5_data(load_module(snakemake.input.derived), load_module(snakemake.input.printed),
+                 resolve(cfg, fig["parameter_set"]), resolve_choices(cfg), fig["delta_max_over_delta_b"])
+write_json(snakemake.output[0], data)

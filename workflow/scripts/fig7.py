@@ -2,10 +2,13 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import json
 
-from grainbreak.figures import plot_sec3
+from grainbreak.outputs.figures import plot_sec3
 
 plot_sec3(json.load(open(snakemake.input[0])), snakemake.output.pdf, snakemake.output.png)

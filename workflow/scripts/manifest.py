@@ -1,11 +1,14 @@
-"""Rule manifest: results/manifest.json (grainbreak.manifest)."""
+"""Rule manifest: results/manifest.json (grainbreak.outputs.manifest)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import os
 
-from grainbreak import manifest
+from grainbreak.outputs import manifest
 
 manifest.write(os.path.dirname(snakemake.output[0]), snakemake.output[0])

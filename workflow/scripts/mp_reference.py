@@ -2,8 +2,12 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-from grainbreak import precision
+from grainbreak.core.jobs import start
 
-precision.generate_mp(snakemake.input[0], snakemake.output[0])
+start(snakemake)  # the rule's log
+
+from grainbreak.generated.cache import derivation_inputs, inputs_key
+from grainbreak.symbolic.codegen import generate_mp
+
+generate_mp(snakemake.input[0], snakemake.output[0], key=inputs_key(derivation_inputs()))

@@ -2,14 +2,18 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import os
 
-from grainbreak import artefacts, codegen, derivation, printed
+from grainbreak.generated.cache import inputs_key, printed_inputs
+from grainbreak.paper import printed
+from grainbreak.symbolic import codegen, derivation
 
 paper_dir = os.path.dirname(os.path.abspath(snakemake.input.symbols))
 der = printed.build(paper_dir=paper_dir)
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
-codegen.generate(snakemake.output.json, snakemake.output.code,
-                 key=artefacts.inputs_key(artefacts.printed_inputs(paper_dir)))
+codegen.generate(snakemake.output.json, snakemake.output.code, key=inputs_key(printed_inputs(paper_dir)))

@@ -3,7 +3,10 @@ artefacts and write the executed notebook and a self-contained HTML rendering of
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import os
 

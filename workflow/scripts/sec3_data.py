@@ -2,16 +2,15 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
+from grainbreak.core.jobs import start
 
-from grainbreak import codegen
-from grainbreak.figures import sec3_data
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-data = sec3_data(snakemake.config, snakemake.wildcards.fig,
-                 codegen.load_module(snakemake.input.derived, "derived_cf"),
-                 codegen.load_module(snakemake.input.printed, "printed_cf"))
-with open(snakemake.output[0], "w") as fh:
-    json.dump(data, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+from grainbreak.core.jsonio import write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.outputs.figdata import sec3_data
+
+data = sec3_data(cfg, snakemake.wildcards.fig, load_module(snakemake.input.derived),
+                 load_module(snakemake.input.printed))
+write_json(snakemake.output[0], data)

@@ -2,16 +2,18 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
+
+from grainbreak.core.jobs import start
+
+start(snakemake)  # the rule's log
 
 import os
 
-from grainbreak import report
+from grainbreak.core.jsonio import write_text
+from grainbreak.outputs.site import site_html
 
 studies = {os.path.basename(os.path.dirname(png)): (png, summ)
            for png, summ in zip(snakemake.input.study_png, snakemake.input.study_summary)}
-page = report.site_html("results", snakemake.input.figures, studies,
-                        notebook=snakemake.input.get("notebook"), errata_json=snakemake.input.errata,
-                        work_precision=snakemake.input.work_precision)
-with open(snakemake.output[0], "w") as fh:
-    fh.write(page)
+page = site_html("results", snakemake.input.figures, studies, notebook=snakemake.input.get("notebook"),
+                 errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision)
+write_text(snakemake.output[0], page)

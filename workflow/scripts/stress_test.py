@@ -2,21 +2,21 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
+from grainbreak.core.jobs import start
 
-from grainbreak import stress_test
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-bench = snakemake.config.get("benchmarks") or {}
-res = stress_test.run(int(bench.get("stress_test_n", 2000)), seed=int(bench.get("seed", 0)), cond="cs",
-                      processes=snakemake.threads, mp_py=snakemake.input.mp_code,
-                      json_path=snakemake.input.derivation)
+from grainbreak.core.jsonio import write_json
+from grainbreak.model.parameters import resolve_choices
+from grainbreak.verify import stress_test
+from grainbreak.verify.stress_cases import constants_of, edge_sets
+
+bench = cfg["benchmarks"]
+res = stress_test.run(bench["stress_test_n"], bench["seed"], constants_of(cfg),
+                      edge_sets(cfg, bench["stress_test_sets"]), snakemake.input.derived, snakemake.input.mp_code,
+                      resolve_choices(cfg), cond="cs", processes=snakemake.threads)
 summary = res["summary"]
 timing = {"seconds_reference": summary.pop("seconds_reference"), "processes": snakemake.threads}
-with open(snakemake.output.json, "w") as fh:  # reproducible: errors, statuses, condition numbers
-    json.dump(summary, fh, indent=1, sort_keys=True, default=str)
-    fh.write("\n")
-with open(snakemake.output.timing, "w") as fh:  # the run time: not byte-reproducible, by design
-    json.dump(timing, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+write_json(snakemake.output.json, summary, default=str)  # reproducible: errors, statuses, condition numbers
+write_json(snakemake.output.timing, timing)  # the run time: not byte-reproducible, by design

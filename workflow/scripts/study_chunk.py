@@ -2,20 +2,20 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import json
+from grainbreak.core.jobs import start
 
-from grainbreak import codegen, studies
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-cfg = snakemake.config
-study = studies.check_study(snakemake.wildcards.study, cfg["studies"][snakemake.wildcards.study], cfg)
-mod = codegen.load_module(snakemake.input.derived, "derived_cf")
+from grainbreak.core.jsonio import write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.outputs import studies
+
+study = cfg["studies"][snakemake.wildcards.study]
+mod = load_module(snakemake.input.derived)
 rows, curves = [], []
 for point in studies.chunk(study, int(snakemake.wildcards.chunk)):
     row, curve = studies.evaluate_point(cfg, study, point, mod)
     rows.append(row)
     curves.append(curve)
-with open(snakemake.output[0], "w") as fh:
-    json.dump({"rows": rows, "curves": curves}, fh, indent=1, sort_keys=True, default=float)
-    fh.write("\n")
+write_json(snakemake.output[0], {"rows": rows, "curves": curves}, default=float)

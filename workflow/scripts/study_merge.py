@@ -2,17 +2,20 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import csv
+from grainbreak.core.jobs import start
+
+cfg = start(snakemake)  # the rule's log, its part of the config
+
 import json
 
-from grainbreak import studies
-from grainbreak.figures import plot_study
+from grainbreak.core.jsonio import write_csv, write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.outputs import studies
+from grainbreak.outputs.plots import plot_study
 
-cfg = snakemake.config
 name = snakemake.wildcards.study
-study = studies.check_study(name, cfg["studies"][name], cfg)
+study = cfg["studies"][name]
 rows, curves = [], []
 if snakemake.input.chunks:
     for path in snakemake.input.chunks:
@@ -20,21 +23,11 @@ if snakemake.input.chunks:
         rows += part["rows"]
         curves += part["curves"]
 else:  # a study of one chunk: evaluate it here
-    from grainbreak import codegen
-
-    mod = codegen.load_module(snakemake.input.derived, "derived_cf")
+    mod = load_module(snakemake.input.derived)
     for point in studies.points(study):
         row, curve = studies.evaluate_point(cfg, study, point, mod)
         rows.append(row)
         curves.append(curve)
-cols = list(rows[0])
-with open(snakemake.output.csv, "w", newline="") as fh:
-    w = csv.DictWriter(fh, fieldnames=cols)
-    w.writeheader()
-    for r in rows:
-        w.writerow({k: (f"{v:.17g}" if isinstance(v, float) else v) for k, v in r.items()})
-summary = studies.summarize(name, study, rows)
-with open(snakemake.output.summary, "w") as fh:
-    json.dump(summary, fh, indent=1, sort_keys=True, default=float)
-    fh.write("\n")
+write_csv(snakemake.output.csv, rows)
+write_json(snakemake.output.summary, studies.summarize(name, study, rows), default=float)
 plot_study(name, study, rows, curves, snakemake.output.pdf, snakemake.output.png)

@@ -2,26 +2,27 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
-sys.stderr = open(snakemake.log[0], "w")  # warnings and tracebacks go to the rule's log
 
-import csv
-import json
+from grainbreak.core.jobs import start
 
-from grainbreak import benchmark, codegen, params, precision
+cfg = start(snakemake)  # the rule's log, its part of the config
 
-cfg = snakemake.config
-bench = cfg.get("benchmarks") or {}
-choices = params.resolve_choices(cfg)
-derived = codegen.load_module(snakemake.input.derived, "derived_cf")
-mp = precision.mp_module(snakemake.input.derivation, snakemake.input.mp_code)
-p = params.resolve(cfg, "fig5")
+from grainbreak.core.jsonio import write_csv, write_json
+from grainbreak.generated.loader import load_module
+from grainbreak.model.parameters import resolve, resolve_choices
+from grainbreak.verify import benchmark
+from grainbreak.verify.stress_cases import constants_of
+
+bench = cfg["benchmarks"]
+choices = resolve_choices(cfg)
+derived = load_module(snakemake.input.derived)
+mp = load_module(snakemake.input.mp_code)
+p = resolve(cfg, bench["work_precision_set"])
 ref, rows = benchmark.work_precision(p, choices, mp, derived, repeats=3)
-order = benchmark.fixed_step_order(params.resolve(cfg, "fig7_beta0.6"), choices, "fig7_beta0.6")
-thr = benchmark.throughput(derived, n=int(bench.get("throughput_n", 1_000_000)))
-with open(snakemake.output.csv, "w", newline="") as fh:
-    w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
+order_set = bench["fixed_step_order_set"]
+order = benchmark.fixed_step_order(resolve(cfg, order_set), choices, order_set, derived)
+thr = benchmark.throughput(derived, constants_of(cfg), n=bench["throughput_n"])
+write_csv(snakemake.output.csv, rows, float_format=None)
 summary = {
     "reference": {k: (str(v) if k != "criterion" else v) for k, v in ref.items()},
     "rows": rows, "fixed_step_order": order, "throughput": thr,
@@ -33,6 +34,4 @@ summary["meets"] = {
     "event_driven_error": max(ev[k] for k in ("err_Delta_b", "err_F_b", "err_F_after", "err_curve")) <= 1e-12,
     "throughput": thr["sets_per_s"] >= 1e7,
 }
-with open(snakemake.output.json, "w") as fh:
-    json.dump(summary, fh, indent=1, sort_keys=True)
-    fh.write("\n")
+write_json(snakemake.output.json, summary)

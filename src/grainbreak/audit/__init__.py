@@ -1,0 +1,15 @@
+"""The audit: every printed equation item checked against the derivation or the laws in code
+(references, comparison, correction search), the conventions and text, the Sec. 4 parameters, the
+Sec. 3 choices, the impact of each erratum, and the claims of Secs. 2.4 and 4."""
+
+from ..core.lazy import exports
+
+__all__, __getattr__, __dir__ = exports(__name__, {
+    "entry": ["STATUSES", "ERRATA", "Entry"],
+    "check": ["run", "check_item"],
+    "conventions": ["extra_entries"],
+    "parameters": ["parameter_entries"],
+    "sec3": ["sec3_entries"],
+    "impact": ["impacts", "validity_at_paper_sets"],
+    "claims": ["load_claims", "evaluate_claims"],
+})

@@ -1,0 +1,125 @@
+"""The audit: every printed equation item checked against the derivation or against the
+equations it claims to follow from.
+
+For each item of paper/equations/*.yaml a reference ("expected") expression is built -- from the
+derivation artefact (Sec. 2.4), from the contact laws and kinematics in code (Secs. 1-3), or from
+other printed equations (steps of the paper's own argument).  The printed item is then compared
+three ways: exact symbolic comparison (cancel of the difference), numeric spot checks at random
+parameters, and a dimension check of both sides.  Where it differs, `search_correction` looks
+for the smallest edit of the printed tree (a dropped or extra term, a sign, a factor, a power, a
+swapped symbol or index) that makes it hold, and confirms the corrected form exactly.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..paper import units
+from .compare import exact_equal, num_diff, prepare
+from .context import Context
+from .correction import search_correction
+from .entry import STATUSES, Entry
+from .numeric import N_POINTS, REL_TOL
+from .references import REFERENCES
+
+__all__ = ["STATUSES", "check_item", "run", "dimension"]
+
+
+def dimension(item, ctx):
+    try:
+        parts = []
+        for side in ("lhs", "rhs", "expr", "condition"):
+            e = getattr(item, side)
+            if e is None or item.index_notation:
+                continue
+            parts.append(units.dims(e, ctx.units))
+        if item.index_notation:
+            return "not checked (index notation)", None
+        if len(parts) >= 2 and any(p != parts[0] for p in parts[:2]):
+            return f"left [{units.fmt(parts[0])}] != right [{units.fmt(parts[1])}]", "lhs-rhs"
+        return f"[{units.fmt(parts[0])}]" if parts else "", None
+    except units.DimensionError as exc:
+        return f"inconsistent: {exc}", str(exc)
+
+
+def check_item(eq, item, ctx) -> Entry:
+    printed_expr = item.rhs if item.rhs is not None else item.expr
+    builder = REFERENCES.get((eq.id, item.item))
+    if builder is not None and getattr(builder, "zero_equation", False):
+        printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
+    raw = item.raw
+    printed_txt = (f"{raw['lhs']} = " if raw.get("lhs") is not None else "") + str(raw.get("rhs", raw.get("expr")))
+    names = ctx.latex_names
+    shown = item.rhs if item.rhs is not None else item.expr
+    printed_tex = (f"{sp.latex(item.lhs, symbol_names=names)} = " if item.lhs is not None else "") + \
+        sp.latex(shown, symbol_names=names)
+    dim_text, dim_problem = dimension(item, ctx)
+    base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex=printed_tex, corrected=None,
+                corrected_latex=None, dimension=dim_text, max_rel_diff=None, assumptions=[],
+                transcription_notes=list(eq.transcription_notes), note=item.note, method=[])
+    if builder is None:
+        return Entry(status="unverifiable", evidence="no reference is known for this item", reference="",
+                     **base)
+    exp = builder(ctx)
+    base["assumptions"] = exp.assumptions
+    if exp.status:
+        status = exp.status
+        if dim_problem and status == "consistent":
+            status = "unit"
+        return Entry(status=status, evidence=exp.evidence + (f"; dimension: {dim_text}" if dim_text else ""),
+                     reference=exp.reference, **{**base, "method": ["dimension"]})
+    mode = exp.mode
+    cmp_mode = "zero" if mode == "index-zero" else ("equal" if mode in ("index", "equal") else mode)
+    pc, ec, problems = prepare(exp, item, ctx, eq.id, printed_expr)
+    d = num_diff(pc, ec, ctx, "index-zero" if mode == "index-zero" else cmp_mode)
+    exact = exact_equal(pc, ec, "index-zero" if mode == "index-zero" else cmp_mode)
+    method = ["numeric spot check" if d is not None else "", "exact (sympy)", "dimension"]
+    method = [m for m in method if m]
+    base.update(max_rel_diff=d, method=method)
+    agree = (exact is True) or (exact is None and d is not None and d < REL_TOL)
+    if agree and not problems:
+        status = "unit" if dim_problem else "consistent"
+        ev_txt = f"agrees with {exp.reference}"
+        if d is not None:
+            ev_txt += f" (max rel. difference {d:.1e} at {N_POINTS} random points"
+            ev_txt += "; exact: equal)" if exact else ")"
+        if dim_problem:
+            ev_txt += f"; dimension: {dim_text}"
+        return Entry(status=status, evidence=ev_txt, reference=exp.reference, **base)
+    desc, corrected = search_correction(ec if not isinstance(exp.expr, tuple) else ec, item, ctx, eq.id,
+                                        printed_expr, "index-zero" if mode == "index-zero" else cmp_mode,
+                                        zero_plastic=exp.zero_plastic)
+    ev_txt = f"differs from {exp.reference}"
+    if d is not None:
+        ev_txt += f" (max rel. difference {d:.3g} at {N_POINTS} random points)"
+    if problems:
+        ev_txt += "; index notation: " + "; ".join(problems)
+    entry = Entry(status="inconsistent", evidence=ev_txt, reference=exp.reference, **base)
+    if desc:
+        entry.status = "typo"
+        entry.correction = desc
+        if corrected is not None:
+            pc2, ec2, pr2 = prepare(exp, item, ctx, eq.id, corrected)
+            d2 = num_diff(pc2, ec2, ctx, cmp_mode if mode != "index-zero" else "index-zero")
+            ex2 = exact_equal(pc2, ec2, cmp_mode if mode != "index-zero" else "index-zero")
+            entry.corrected = (f"{sp.sstr(item.lhs)} = " if item.lhs is not None else "") + sp.sstr(corrected)
+            entry.corrected_latex = (f"{sp.latex(item.lhs, symbol_names=ctx.latex_names)} = " if item.lhs is not None
+                                     else "") + sp.latex(corrected, symbol_names=ctx.latex_names)
+            entry.evidence += (f"; smallest correction: {desc}; the corrected form agrees "
+                               f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
+                               + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))
+        else:
+            entry.evidence += f"; smallest correction: {desc}"
+    return entry
+
+
+def run(equations: dict, derived: dict, symbols: dict, only=None) -> list:
+    ctx = Context(derived, symbols, equations)
+    out = []
+    for eid in sorted(equations, key=lambda s: int(s)):
+        eq = equations[eid]
+        for item in eq.items.values():
+            if only and (eid, item.item) not in only:
+                continue
+            out.append(check_item(eq, item, ctx))
+    return out

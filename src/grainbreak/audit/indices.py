@@ -1,0 +1,95 @@
+"""Index notation of the printed equations of Secs. 1-3: components for given free-index values,
+Einstein summation over the dummy indices, the vectors n, t of each section."""
+
+from __future__ import annotations
+
+import itertools
+
+import sympy as sp
+
+from ..symbolic.symbols import S
+
+__all__ = ["THC", "X1", "X2", "FIELD_UNITS", "INDEX_NAMES", "is_index", "substitute_components", "expand_index",
+           "ctx_2_3", "ctx_sec3"]
+
+THC = S("theta_c")
+X1, X2 = sp.symbols("x1 x2", real=True)
+
+# dimensions of the index-notation fields (2-D: stress = force per length, couple stress = force)
+FIELD_UNITS = {"n": "1", "t": "1", "u": "m", "u_a": "m", "u_b": "m", "du": "m", "eps": "1", "eps_p": "1",
+               "eps_pn": "1", "eps_pt": "1", "kappa": "1/m", "kappa_p": "1/m", "sigma": "N/m", "mu": "N",
+               "d_eps_p": "1", "d_kappa_p": "1/m", "delta": "1", "e3": "1", "Int": None, "D": None, "Diff": None}
+INDEX_NAMES = ("i", "j", "k", "l")
+
+
+def is_index(s):
+    return s.is_Symbol and s.name in INDEX_NAMES and s.is_integer
+
+
+def substitute_components(expr, assign, ctx):
+    """Replace indices by 1/2 and indexed objects by components (after assign)."""
+    if is_index(expr):
+        return sp.Integer(assign[expr.name])
+    if not expr.args:
+        return expr
+    name = type(expr).__name__
+    args = [substitute_components(a, assign, ctx) for a in expr.args]
+    if name == "delta":
+        return sp.Integer(1 if args[0] == args[1] else 0)
+    if name == "e3":
+        return sp.Integer({(1, 2): 1, (2, 1): -1}.get((int(args[0]), int(args[1])), 0))
+    if name in ("n", "t"):
+        return ctx["n" if name == "n" else "t"][int(args[0]) - 1]
+    if name == "Int":
+        return sp.integrate(sp.expand(args[0]), (THC, 0, 2 * sp.pi))
+    if name == "D":
+        return sp.diff(args[0], (X1, X2)[int(args[1]) - 1])
+    if name == "Diff":
+        return sp.Function("Diff")(*args)
+    if name in FIELD_UNITS:
+        comp = "".join(str(int(a)) for a in args)
+        if ctx.get("fields"):
+            return sp.Function(f"{name}{comp}", real=True)(X1, X2)
+        return sp.Symbol(f"{name}{comp}", real=True)
+    return expr.func(*args)
+
+
+def expand_index(expr, free: dict, ctx):
+    """Component of an index-notation expression for the free-index values `free`, summing each
+    monomial over the dummy indices it contains (Einstein convention).  Returns (value, problems)."""
+    expanded = sp.expand(expr)
+    problems = []
+    total = 0
+    for term in sp.Add.make_args(expanded):
+        counts = {}
+
+        def count(e):
+            if is_index(e):
+                counts[e.name] = counts.get(e.name, 0) + 1
+            for a in e.args:
+                count(a)
+
+        count(term)
+        dummies = [k for k in counts if k not in free]
+        for k in dummies:
+            if counts[k] != 2:
+                problems.append(f"index {k} appears {counts[k]} time(s) in a term and is not free")
+        for k in free:
+            if counts.get(k, 0) != 1:
+                problems.append(f"free index {k} appears {counts.get(k, 0)} time(s) in a term")
+        for values in itertools.product((1, 2), repeat=len(dummies)):
+            assign = {**free, **dict(zip(dummies, values))}
+            total += substitute_components(term, assign, ctx)
+    return total, sorted(set(problems))
+
+
+def ctx_2_3(ctx):
+    subs = {S("t_x"): S("n_y"), S("t_y"): -S("n_x")}
+    for fld, name in (("u_a", "ua"), ("u_b", "ub"), ("du", "du")):
+        for k, axis in ((1, "x"), (2, "y")):
+            subs[sp.Symbol(f"{fld}{k}", real=True)] = S(f"{name}_{axis}" if fld != "du" else f"du_{axis}")
+    return {"n": (S("n_x"), S("n_y")), "t": (S("n_y"), -S("n_x")), "subs": subs}
+
+
+def ctx_sec3():
+    return {"n": (-sp.sin(THC), sp.cos(THC)), "t": (sp.cos(THC), sp.sin(THC))}

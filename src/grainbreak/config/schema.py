@@ -1,0 +1,299 @@
+"""The one declaration of the configuration: every key of config/config.yaml with its type, range,
+default and meaning, as typed models (pydantic).
+
+The numbers' rules come from the tables they belong to (grainbreak.model.parameters for the model
+parameters, grainbreak.model.choices for the named choices and the study routes and plots); the JSON
+schema workflow/schemas/config.schema.yaml is generated from these models (`python -m
+grainbreak.config.schema --write`; tests/test_config.py checks that it is current).
+Checks that relate keys to each other (a figure names an existing parameter set, a parameter set
+determines all 14 parameters, a study's range is not reversed, ...) are in grainbreak.config.validate.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Annotated, Any, Optional
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema
+from pydantic_core import PydanticCustomError
+
+from ..core.errors import ConfigError
+from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
+                             STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
+from ..model.parameters import SHORTCUTS, SPEC, check_value
+
+__all__ = ["Config", "json_schema", "fail"]
+
+TINY = sys.float_info.min
+
+
+def fail(tail: str):
+    """A validation error whose message is `<file>: <dotted key><tail>` (see grainbreak.config.validate)."""
+    raise PydanticCustomError("grainbreak", "{tail}", {"tail": tail})
+
+
+def _is_number(x, integer=False):
+    if isinstance(x, bool):
+        return False
+    if integer:
+        return isinstance(x, int)
+    return isinstance(x, (int, float)) and math.isfinite(x) and not (x != 0 and abs(x) < TINY)
+
+
+def Param(name):
+    """A model parameter (SPEC) or shortcut (SHORTCUTS): its row's unit, bound and meaning."""
+    unit, lo, kind, meaning = {**SPEC, **SHORTCUTS}[name]
+
+    def check(x):
+        try:
+            return check_value(name, x)
+        except ConfigError as exc:
+            fail(str(exc)[len(name):])
+
+    bound = {"exclusiveMinimum" if kind == "gt" else "minimum": lo}
+    return Annotated[float, BeforeValidator(check),
+                     WithJsonSchema({"type": "number", **bound, "description": f"{unit}; {meaning}"})]
+
+
+def Num(description, lo=None, hi=None, lo_open=False, hi_open=False, integer=False):
+    """A number (or a whole number) in a range, with a one-line message naming the range."""
+    what = "a whole number" if integer else "a number"
+    if lo is not None and hi is not None:
+        rule = f"{what} in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+    elif lo is not None:
+        rule = f"{what} {'>' if lo_open else '>='} {lo:g}"
+    else:
+        rule = what
+
+    def check(x):
+        ok = _is_number(x, integer)
+        if ok and lo is not None:
+            ok = x > lo if lo_open else x >= lo
+        if ok and hi is not None:
+            ok = x < hi if hi_open else x <= hi
+        if not ok:
+            fail(f" = {x!r}: must be {rule} ({description})")
+        return x
+
+    schema = {"type": "integer" if integer else "number", "description": description}
+    if lo is not None:
+        schema["exclusiveMinimum" if lo_open else "minimum"] = lo
+    if hi is not None:
+        schema["exclusiveMaximum" if hi_open else "maximum"] = hi
+    return Annotated[int if integer else float, BeforeValidator(check), WithJsonSchema(schema)]
+
+
+def Choice(values, description):
+    def check(x):
+        if not isinstance(x, str) or x not in values:
+            fail(f" = {x!r}: must be one of {', '.join(values)} ({description})")
+        return x
+
+    return Annotated[str, BeforeValidator(check),
+                     WithJsonSchema({"enum": list(values), "description": description})]
+
+
+def Name(description):
+    def check(x):
+        if not isinstance(x, str) or not x:
+            fail(f" = {x!r}: must be a name ({description})")
+        return x
+
+    return Annotated[str, BeforeValidator(check), WithJsonSchema({"type": "string", "description": description})]
+
+
+def Flag(description):
+    def check(x):
+        if not isinstance(x, bool):
+            fail(f" = {x!r}: must be true or false ({description})")
+        return x
+
+    return Annotated[bool, BeforeValidator(check), WithJsonSchema({"type": "boolean", "description": description})]
+
+
+def Names(description):
+    def check(x):
+        if not isinstance(x, list) or not x or not all(isinstance(n, str) and n for n in x):
+            fail(f" = {x!r}: must be a non-empty list of names ({description})")
+        return x
+
+    return Annotated[list, BeforeValidator(check),
+                     WithJsonSchema({"type": "array", "minItems": 1, "items": {"type": "string"},
+                                     "description": description})]
+
+
+def _cell_area(x):
+    if x == "hexagonal" or (_is_number(x) and x > 0):
+        return x
+    fail(f" = {x!r}: must be 'hexagonal' or an area > 0 (m^2)")
+
+
+CellArea = Annotated[Any, BeforeValidator(_cell_area),
+                     WithJsonSchema({"oneOf": [{"enum": list(CELL_AREA)}, {"type": "number", "exclusiveMinimum": 0}],
+                                     "description": "V of (56): 'hexagonal' (2 sqrt(3) R^2) or an area in m^2"})]
+
+
+class Section(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class PaperConstants(Section):
+    """Values printed in Sec. 4 that we take as printed (units converted to SI where printed wrongly)."""
+
+    R: Param("R")
+    C_N: Param("C_N")
+    C_S: Param("C_S")
+    mu_s: Param("mu_s")
+    M_C: Param("M_C")
+
+
+class Choices(Section):
+    """Values the paper leaves open, gives twice or leaves ambiguous: each our named choice."""
+
+    mu_m: Param("mu_m")
+    kL_over_k2s: Param("kL_over_k2s")
+    muL_sigmaL: Param("muL_sigmaL")
+    theta_b_energy: Choice(THETA_B_ENERGY, "which rotational energy enters (40)")
+    broken_contact_tension: Choice(BROKEN_CONTACT_TENSION, "does a broken contact carry tension ((14))")
+
+
+class ParameterSet(Section):
+    """k2s and the ratios of Sec. 4; any model symbol may also be given directly and then wins."""
+
+    k2s: Param("k2s")
+    alpha: Optional[Param("alpha")] = None
+    beta: Optional[Param("beta")] = None
+    kL_over_k2s: Optional[Param("kL_over_k2s")] = None
+    R: Optional[Param("R")] = None
+    k1n: Optional[Param("k1n")] = None
+    k1s: Optional[Param("k1s")] = None
+    k1m: Optional[Param("k1m")] = None
+    k2n: Optional[Param("k2n")] = None
+    k2m: Optional[Param("k2m")] = None
+    kL: Optional[Param("kL")] = None
+    mu_s: Optional[Param("mu_s")] = None
+    mu_m: Optional[Param("mu_m")] = None
+    muL_sigmaL: Optional[Param("muL_sigmaL")] = None
+    C_N: Optional[Param("C_N")] = None
+    C_S: Optional[Param("C_S")] = None
+    M_C: Optional[Param("M_C")] = None
+
+
+class Fig5(Section):
+    parameter_set: Name("the parameter set of Fig. 5")
+    delta_max_over_delta_b: Num("x-axis extent / the larger breakage displacement of the two equation sets",
+                                1, 10, lo_open=True) = 1.25
+
+
+class Sec3Figure(Section):
+    parameter_sets: Names("the parameter sets drawn, in order")
+
+
+class Figures(Section):
+    fig5: Fig5
+    fig6: Sec3Figure
+    fig7: Sec3Figure
+
+
+class Solver(Section):
+    """The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7."""
+
+    rotations: Choice(ROTATIONS, "boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)") = "free"
+    steps: Num("load steps", 1, 100000, integer=True) = 200
+    dmax_over_delta_b: Num("final push / the closed-form breakage displacement", 1, 10, lo_open=True) = 1.6
+
+
+class Sec3(Section):
+    """Sec. 3 homogenization: what the paper leaves open in (44)-(56)."""
+
+    contacts_per_particle: Num("N of (56)", 1, integer=True) = 4
+    cell_area: CellArea = "hexagonal"
+    stiffness_in_56: Choice(STIFFNESS_IN_56, "kn, kt of (56): the current ones (k1 before breakage) or k2") = "current"
+    tangential_from: Choice(TANGENTIAL_FROM, "which of (54), (55) gives eps2^pt - eps1^pt") = "4-3"
+    eps1_sign: Choice(EPS1_SIGN, "(44) as printed, or lateral expansion counted positive") = "literal"
+
+
+class Crosscheck(Section):
+    """The optional cross-check against LAMMPS (docs/crosscheck.md)."""
+
+    parameter_set: Optional[Name("a parameter set (default: the Fig. 5 set)")] = None
+    dmax_over_delta_b: Num("final push / the solver's Delta_b", 1, 10, lo_open=True) = 1.6
+    loading_steps: Num("LAMMPS time steps from Delta = 0 to dmax", 1000, 10**8, integer=True) = 400000
+    checks: Num("criterion checks (recorded points) over the loading", 10, 10**6, integer=True) = 400
+    relax_steps: Num("time steps at fixed Delta after the bonds are deleted", 0, 10**8, integer=True) = 20000
+    timestep_fraction: Num("dt / shortest period 2 pi sqrt(m / k_max)", 0, 0.1, lo_open=True) = 0.025
+    cundall_damping: Num("fix damping/cundall coefficient (forces and torques)", 0, 1, lo_open=True) = 0.7
+    density: Num("kg/m^3; the mass only sets the time scale", 0, 1e6, lo_open=True) = 2650.0
+    solver_steps: Num("steps of the incremental solver on the same push", 10, 100000, integer=True) = 400
+    rate_check: Flag("repeat the LAMMPS run at half the loading rate") = True
+    scaling_factor: Num("repeat with every stiffness x this (0: off)", 0, 1e6) = 10.0
+
+
+class Benchmarks(Section):
+    """results/benchmarks/: the stress test's size, the random seed, the throughput sample, the sets."""
+
+    stress_test_n: Num("random parameter sets of the stress test", 1, integer=True) = 2000
+    seed: Num("random seed", 0, integer=True) = 0
+    throughput_n: Num("parameter sets of the vectorized throughput sample", 1, integer=True) = 1000000
+    work_precision_set: Optional[Name("the set of the work-precision benchmark (default: Fig. 5's)")] = None
+    fixed_step_order_set: Optional[Name("a set with kinks between the solver's nodes (default: Fig. 7's first)")] = None
+    stress_test_sets: Optional[Names("sets given by alpha, beta, k2s that join the stress test's edge cases "
+                                     "(default: Fig. 5's and Fig. 7's first)")] = None
+
+
+class Study(Section):
+    """A parameter study (results/studies/<name>/); `vary` is checked in grainbreak.config.validate."""
+
+    base: Name("a parameter set of parameter_sets")
+    vary: Annotated[dict, WithJsonSchema({"type": "object", "minProperties": 1, "maxProperties": 2,
+                                          "description": "one or two parameters: a list, {lin: [a, b, n]} or "
+                                                         "{log: [a, b, n]} (optionally with extra: [values])"})]
+    route: Choice(ROUTES, "closed form, exact event-driven path, or incremental solver") = "closed"
+    plot: Optional[Choice(PLOTS, "the figure (default: lines for one varied parameter, map for two)")] = None
+    chunks: Num("jobs the study is split into", 1, integer=True) = 1
+    dmax_over_delta_b: Num("final push / Delta_b (routes events, incremental)", 1, lo_open=True) = 1.5
+    steps: Num("load steps (route incremental)", 1, integer=True) = 200
+
+
+class Config(Section):
+    """grainbreak configuration (config/config.yaml)."""
+
+    paper_constants: PaperConstants
+    choices: Choices
+    parameter_sets: Annotated[dict[str, ParameterSet], Field(min_length=1)]
+    figures: Figures
+    solver: Solver = Field(default_factory=Solver)
+    sec3: Sec3 = Field(default_factory=Sec3)
+    crosscheck: Crosscheck = Field(default_factory=Crosscheck)
+    benchmarks: Benchmarks = Field(default_factory=Benchmarks)
+    studies: dict[str, Study] = Field(default_factory=dict)
+
+
+def json_schema() -> dict:
+    schema = Config.model_json_schema()
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema",
+            "$comment": "Generated from grainbreak.config.schema (python -m grainbreak.config.schema --write); "
+                        "do not edit by hand.", **schema}
+
+
+def main(argv=None):
+    import argparse
+
+    import yaml
+
+    from ..core.paths import SCHEMA_FILE
+
+    ap = argparse.ArgumentParser(description="print (or --write) the JSON schema of config/config.yaml")
+    ap.add_argument("--write", action="store_true", help=f"write {SCHEMA_FILE}")
+    a = ap.parse_args(argv)
+    text = yaml.safe_dump(json_schema(), sort_keys=False, width=110, allow_unicode=True)
+    if a.write:
+        with open(SCHEMA_FILE, "w") as fh:
+            fh.write(text)
+    else:
+        sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()

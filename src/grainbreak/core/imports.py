@@ -1,0 +1,126 @@
+"""The grainbreak modules a script or module imports, directly or not, read from the source.
+
+Python's `ast` is used; nothing is imported or run.  Every `import` statement counts, at module
+level or inside a function; `from pkg import name` counts the module that provides `name` (a
+submodule, or the module a subpackage's lazy `exports` table names); importing a module counts
+the `__init__.py` of each package above it, which Python executes.
+
+`closure(paths)` gives the sorted source files; the workflow lists them as a rule's code inputs
+(`workflow/rules/common.smk`), and `grainbreak.generated` hashes them into the key of the generated
+code, so that an edit of any of them reaches everything built from it, and nothing else.
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+from functools import lru_cache
+
+__all__ = ["SRC", "module_file", "imports_of", "closure", "module_name"]
+
+SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # .../src
+PACKAGE = "grainbreak"
+
+
+def module_file(name: str, src: str = SRC):
+    """Source file of module `name` (a package gives its __init__.py), or None if not ours."""
+    if name != PACKAGE and not name.startswith(PACKAGE + "."):
+        return None
+    base = os.path.join(src, *name.split("."))
+    if os.path.isdir(base) and os.path.exists(os.path.join(base, "__init__.py")):
+        return os.path.join(base, "__init__.py")
+    if os.path.exists(base + ".py"):
+        return base + ".py"
+    return None
+
+
+def module_name(path: str, src: str = SRC) -> str:
+    rel = os.path.relpath(os.path.abspath(path), src)
+    parts = rel[:-3].split(os.sep)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _lazy_table(init_path: str) -> dict:
+    """name -> submodule of a package's `exports(__name__, {...})` call (empty if none)."""
+    tree = ast.parse(open(init_path).read(), init_path)
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", None)) == "exports"
+                and len(node.args) == 2 and isinstance(node.args[1], ast.Dict)):
+            table = ast.literal_eval(node.args[1])
+            return {n: mod for mod, names in table.items() for n in names}
+    return {}
+
+
+def _parents(name: str) -> list[str]:
+    parts = name.split(".")
+    return [".".join(parts[:i]) for i in range(1, len(parts))]
+
+
+@lru_cache(maxsize=None)
+def _direct(path: str, src: str) -> tuple:
+    """Modules (names) imported by the file at `path` (its own package __init__s not included)."""
+    in_pkg = os.path.commonpath([os.path.abspath(path), src]) == src
+    me = module_name(path, src) if in_pkg else None
+    is_pkg = os.path.basename(path) == "__init__.py"
+    tree = ast.parse(open(path).read(), path)
+    out = set()
+
+    def add(mod):
+        if module_file(mod, src):
+            out.add(mod)
+            out.update(p for p in _parents(mod) if module_file(p, src))
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                add(a.name)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                if me is None:
+                    continue
+                base = me.split(".") if is_pkg else me.split(".")[:-1]
+                base = base[: len(base) - (node.level - 1)]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            if not module_file(mod, src):
+                continue
+            add(mod)
+            lazy = _lazy_table(module_file(mod, src)) if module_file(mod, src).endswith("__init__.py") else {}
+            for a in node.names:
+                if module_file(f"{mod}.{a.name}", src):
+                    add(f"{mod}.{a.name}")
+                elif a.name in lazy:
+                    add(f"{mod}.{lazy[a.name]}")
+    if me:
+        out.update(p for p in _parents(me) if module_file(p, src))
+    out.discard(me)
+    return tuple(sorted(out))
+
+
+def imports_of(path: str, src: str = SRC) -> list[str]:
+    """Every grainbreak module the file at `path` imports, directly or not (sorted names)."""
+    seen, todo = set(), list(_direct(os.path.abspath(path), src))
+    while todo:
+        mod = todo.pop()
+        if mod in seen:
+            continue
+        seen.add(mod)
+        todo.extend(_direct(module_file(mod, src), src))
+    if os.path.commonpath([os.path.abspath(path), src]) == src:
+        seen.discard(module_name(path, src))
+    return sorted(seen)
+
+
+def closure(paths, src: str = SRC, include_self: bool = True) -> list[str]:
+    """Source files of the modules the given files import, directly or not (and the files in src
+    themselves if include_self), sorted and relative to the current directory when below it."""
+    files = set()
+    for path in paths:
+        if include_self and os.path.commonpath([os.path.abspath(path), src]) == src:
+            files.add(os.path.abspath(path))
+        files.update(module_file(m, src) for m in imports_of(path, src))
+    cwd = os.getcwd()
+    return sorted(os.path.relpath(f, cwd) if f.startswith(cwd + os.sep) else f for f in files)

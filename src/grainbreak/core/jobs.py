@@ -1,0 +1,81 @@
+"""What every job script of the workflow does first: send its warnings to the rule's log, read the
+part of the configuration the rule passed it, and -- when GRAINBREAK_TRACE names a directory (the
+staleness tests) -- record what it read and which grainbreak modules it ran.
+
+The rule passes the configuration as one params entry, `config`: a canonical JSON string of exactly
+the sections (and, for parameter_sets, figures, benchmarks and studies, exactly the members) its
+script reads (workflow/rules/common.smk, `job_config`).  Snakemake compares params between runs, so
+an edit of any of them re-runs the job, and an edit of anything else does not.
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+import os
+import sys
+
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "Recording"]
+
+TRACE_ENV = "GRAINBREAK_TRACE"
+#: sections whose members are recorded one by one (the others as a whole)
+COLLECTIONS = ("parameter_sets", "figures", "benchmarks", "studies")
+
+
+class Recording(dict):
+    """A dict that records which keys are read (top level; members of COLLECTIONS).  Iteration and
+    items() read every key; copies (dict(d), {**d}) go through keys() and __getitem__, so they count."""
+
+    def __init__(self, data, reads, prefix=""):
+        super().__init__(data)
+        self._reads, self._prefix = reads, prefix
+
+    def _note(self, key):
+        self._reads.add(f"{self._prefix}{key}")
+
+    def __getitem__(self, key):
+        self._note(key)
+        value = super().__getitem__(key)
+        if not self._prefix and key in COLLECTIONS and isinstance(value, dict):
+            return Recording(value, self._reads, f"{key}.")
+        return value
+
+    def get(self, key, default=None):
+        return self[key] if key in self else default
+
+    def __iter__(self):
+        for k in super().keys():
+            self._note(k)
+        return super().__iter__()
+
+    def keys(self):
+        return list(iter(self))
+
+    def items(self):
+        return [(k, self[k]) for k in list(super().keys())]
+
+    def values(self):
+        return [v for _, v in self.items()]
+
+
+def start(snakemake) -> dict:
+    """Redirect stderr to the rule's log and return the job's configuration (a dict)."""
+    sys.stderr = open(snakemake.log[0], "w")
+    params = snakemake.params
+    cfg = json.loads(params.config) if "config" in params.keys() else {}
+    trace = os.environ.get(TRACE_ENV)
+    if trace:
+        reads = set()
+        cfg = Recording(cfg, reads)
+        wc = dict(snakemake.wildcards.items())
+        job = snakemake.rule + "".join(f"[{k}={v}]" for k, v in sorted(wc.items()))
+
+        def dump():
+            mods = sorted(m for m in sys.modules if m == "grainbreak" or m.startswith("grainbreak."))
+            os.makedirs(trace, exist_ok=True)
+            with open(os.path.join(trace, f"{job}.json"), "w") as fh:
+                json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
+                           "config_reads": sorted(reads)}, fh, indent=1, sort_keys=True)
+
+        atexit.register(dump)
+    return cfg

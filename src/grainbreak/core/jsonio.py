@@ -1,0 +1,43 @@
+"""The one writer of reproducible JSON and CSV bytes.
+
+JSON: sorted keys, indent 1, a final newline; CSV: the header from the first row, floats as
+`%.17g` (round-trip exact).  Written to a temporary file next to the target and moved into place,
+so that an interrupted job never leaves a half-written file that looks finished.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+
+__all__ = ["dumps", "write_json", "write_csv", "write_text"]
+
+
+def dumps(obj, default=None) -> str:
+    return json.dumps(obj, indent=1, sort_keys=True, default=default) + "\n"
+
+
+def write_text(path, text: str) -> None:
+    path = os.fspath(path)
+    tmp = f"{path}.{os.getpid()}.tmp"
+    with open(tmp, "w", newline="") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def write_json(path, obj, default=None) -> None:
+    write_text(path, dumps(obj, default))
+
+
+def write_csv(path, rows, fields=None, float_format="{:.17g}") -> None:
+    """rows: a list of dicts; fields: the column order (default: the first row's keys)."""
+    import io
+
+    fields = list(fields or (rows[0] if rows else []))
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=fields)
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (float_format.format(v) if isinstance(v, float) and float_format else v) for k, v in r.items()})
+    write_text(path, buf.getvalue())

@@ -1,0 +1,16 @@
+"""What a build shows: the figures' data and drawings, the errata report (JSON, Markdown, HTML),
+the page of the whole build, the parameter studies, and the manifest of reproducible bytes."""
+
+from ..core.lazy import exports
+
+__all__, __getattr__, __dir__ = exports(__name__, {
+    "figdata": ["fig5_data", "sec3_data", "curve_points"],
+    "figures": ["plot_fig5", "plot_sec3"],
+    "plots": ["plot_work_precision", "plot_study", "plot_crosscheck"],
+    "report": ["build"],
+    "report_md": ["to_markdown"],
+    "report_html": ["to_html"],
+    "site": ["site_html"],
+    "studies": ["points", "chunk", "evaluate_point", "summarize", "values"],
+    "manifest": ["NOT_REPRODUCIBLE", "TIMING_FILES", "compare", "write"],
+})

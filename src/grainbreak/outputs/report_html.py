@@ -1,0 +1,107 @@
+"""The errata report as one self-contained HTML page (results/errata/errata.html): equations are
+rendered to MathML (latex2mathml, at build time), which browsers display natively -- no script, no
+CDN, no network."""
+
+from __future__ import annotations
+
+import html
+
+from .report import TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, num, verdict_text
+
+__all__ = ["to_html", "mathml", "CSS"]
+
+
+def mathml(tex: str) -> str:
+    if not tex:
+        return ""
+    try:
+        from latex2mathml.converter import convert
+
+        clean = (tex.replace("\\left.", "").replace("\\right\\}", "").replace("\\right.", "")
+                 .replace("&=", "=").replace("&", "").replace("\\quad", " "))
+        return convert(clean.strip().rstrip(",").rstrip("."))
+    except Exception:  # noqa: BLE001  (an unsupported construct: show the source)
+        return f"<code>{html.escape(tex)}</code>"
+
+
+CSS = """
+body{font-family:system-ui,sans-serif;max-width:75em;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0;width:100%;table-layout:fixed}
+td{overflow-wrap:anywhere}td math{display:block;overflow-x:auto;overflow-y:hidden;max-width:100%}td,th{border:1px solid #ccc;padding:.3em .5em;
+vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;word-break:break-all}
+.typo,.inconsistent,.unit,.missing,.duplicate{background:#fde2e2}.ambiguous{background:#fff4d6}
+.consistent{background:#e6f4e6}.unverifiable{background:#eee}math{font-size:1.05em}
+"""
+
+
+def bench_html(b):
+    b = accuracy_view(b)
+    if not b:
+        return []
+    rows, srows = bench_rows(b)
+    wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
+    H = ["<h2>Accuracy against the 50-digit reference</h2><p>" + html.escape(TIMING_NOTE)
+         + ", ".join(f"<a href='../{f}'>{f}</a>" for f in TIMING_FILES) + ".</p>"]
+    H.append("<table><tr><th>solver</th><th>setting</th><th>max rel. error</th></tr>")
+    H += [f"<tr><td>{html.escape(a)}</td><td>{s}</td><td>{e}</td></tr>" for a, s, e in rows]
+    H.append("</table>")
+    if wp:
+        H.append(f"<p>Error targets met: {html.escape(str(wp['meets']))}.</p>")
+    if st:
+        H.append(f"<p>Stress test: {st['n_random']} random sets over {st['decades']} decades + {st['n_edge']} edge "
+                 f"cases; statuses {html.escape(str(st['set_status_f64']))}.</p><table><tr><th>output</th>"
+                 "<th>sets ok</th><th>max rel. error</th><th>99.9 %</th><th>error / (eps cond)</th><th>where</th></tr>")
+        H += ["<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in r) + "</tr>" for r in srows]
+        H.append("</table>")
+    return H
+
+
+def to_html(rep: dict) -> str:
+    s = rep["summary"]
+    esc = html.escape
+    H = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+         f"<title>Errata: {esc(rep['paper'])}</title><style>{CSS}</style></head><body>",
+         f"<h1>Errata report</h1><p>{esc(rep['paper'])}. Built by the grainbreak pipeline; equations rendered "
+         "as MathML (no network needed).</p><h2>Summary</h2><table><tr><th>status</th><th>entries</th></tr>"]
+    H += [f"<tr class='{k}'><td>{k}</td><td>{v}</td></tr>" for k, v in s["counts"].items()]
+    H.append(f"</table><p>{s['entries']} entries; equations covered: {s['equations_covered']} of 57.</p>")
+    H.append("<h3>Errata that change a figure</h3><ul>")
+    H += [f"<li>({esc(e['id'])}) {esc(e['item'])}: {e['status']} → {esc(', '.join(e['figures']))}</li>"
+          for e in s["figure_changing"]] or ["<li>none</li>"]
+    H.append("</ul><h3>Fig. 5: derived vs printed formulas</h3><table><tr><th>quantity</th><th>derived</th>"
+             "<th>printed</th><th>printed vs derived</th></tr>")
+    for q in ("K1e", "K2e", "Delta_b", "F_b", "F_after", "theta_b"):
+        r = rep["fig5"][q]
+        H.append(f"<tr><td>{q}</td><td>{num(r['derived'], '{:.6g}')}</td><td>{num(r['printed'], '{:.6g}')}</td>"
+                 f"<td>{num(r['printed_vs_derived_percent'], '{:+.2f} %')}</td></tr>")
+    H.append("</table><h2>Entries</h2><table class='entries'><colgroup><col style='width:4em'>"
+             "<col style='width:8em'><col style='width:7em'><col style='width:28%'><col style='width:18%'>"
+             "<col style='width:26%'><col style='width:14%'></colgroup><tr><th>eq.</th><th>item</th><th>status</th><th>as printed</th>"
+             "<th>corrected</th><th>evidence</th><th>impact</th></tr>")
+    for e in rep["entries"]:
+        printed = mathml(e.get("printed_latex")) if e.get("printed_latex") else f"<code>{esc(e['printed'])}</code>"
+        corr = mathml(e["corrected_latex"]) if e.get("corrected_latex") else (
+            f"<code>{esc(e['corrected'])}</code>" if e.get("corrected") else "")
+        H.append(f"<tr class='{e['status']}'><td>({esc(e['id'])})</td><td>{esc(e['item'])}</td><td>{e['status']}</td>"
+                 f"<td>{printed}</td><td>{corr}</td><td>{esc(e['evidence'])}</td><td>{esc(impact_text(e))}</td></tr>")
+    H.append("</table><h2>Equations as printed</h2><table><tr><th>eq.</th><th>rendered</th></tr>")
+    for eid, tex in sorted(rep["equations_latex"].items(), key=lambda kv: int(kv[0])):
+        H.append(f"<tr><td>({eid})</td><td>{mathml(tex)}</td></tr>")
+    H.append("</table><h2>Validity of the closed form at the paper's parameter sets (caps (15), (17), (18), contact opening)</h2><ul>")
+    H += [f"<li>{esc(n)}: {esc('; '.join(v))}</li>" for n, v in rep["validity"].items()]
+    H.append("</ul><h2>Two routes through breakage</h2><table><tr><th>figure</th><th>set</th><th>route</th>"
+             "<th>criterion</th><th>Δ_b (m)</th><th>F_b (N)</th><th>F after (N)</th></tr>")
+    H += [f"<tr><td>{r['figure']}</td><td>{esc(r['set'])}</td><td>{esc(r['route'])}</td><td>{r['criterion']}</td>"
+          f"<td>{num(r['Delta_b'], '{:.5g}')}</td><td>{num(r['F_b'], '{:.5g}')}</td>"
+          f"<td>{num(r['F_after'], '{:.5g}')}</td></tr>" for r in rep["routes"]]
+    H.append("</table>")
+    H += bench_html(rep.get("benchmarks") or {})
+    H.append("<h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    for c in rep["claims"]:
+        v = verdict_text(c)
+        H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
+                 f"<td>{esc(v)}</td><td>{'<br>'.join(esc(x) for x in c['evidence'])}</td></tr>")
+    H.append("</table><h2>Transcription doubts</h2><ul>")
+    H += [f"<li>({esc(d['id'])}): {esc('; '.join(d['notes']))}</li>" for d in rep["transcription_doubts"]] or ["<li>none</li>"]
+    H.append("</ul></body></html>")
+    return "\n".join(H)
