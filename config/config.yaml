@@ -1,5 +1,6 @@
 # grainbreak configuration: the paper's values (Sec. 4, SI units) and every choice we had to make.
-# Validated against workflow/schemas/config.schema.yaml before any job runs.
+# Validated before any job runs; every key, its type, range, default and meaning is declared in
+# src/grainbreak/config/schema.py (workflow/schemas/config.schema.yaml is generated from it).
 # YAML note: write 5.25e+5, not 5.25e5 (YAML 1.1 reads the latter as a string).
 
 # Values printed in Sec. 4 that we take as printed (units converted to SI where printed wrongly).
@@ -81,7 +82,9 @@ crosscheck:
   scaling_factor: 10.0 # repeat with every stiffness x 10: a geometric difference shrinks 10 x
 
 # Benchmarks (results/benchmarks/): the stress test's size in the default build (a larger run:
-# raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample.
+# raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample.  The sets they
+# use default to the figures' (work_precision_set: Fig. 5's; fixed_step_order_set, a set with kinks
+# between the solver's nodes: Fig. 7's first; stress_test_sets: both).
 benchmarks:
   stress_test_n: 2000
   seed: 0
@@ -91,9 +94,9 @@ benchmarks:
 # parameters (a list, or {lin: [a, b, n]} / {log: [a, b, n]}) around a parameter set.
 studies:
   # The values the paper does not give, over decades (the errata report lists them):
-  kL_sensitivity: # k^L missing: kL = (1e-3 .. 1e3) k2s
+  kL_sensitivity: # k^L missing: kL = 0 (no lateral support) and (1e-3 .. 1e3) k2s
     base: fig5
-    vary: {kL_over_k2s: {log: [1.0e-3, 1.0e+3, 25]}}
+    vary: {kL_over_k2s: {log: [1.0e-3, 1.0e+3, 25], extra: [0.0]}}
     route: events
   muL_sigmaL_sensitivity: # mu^L sigma^L missing: the lateral cap, from binding to inactive
     base: fig5

@@ -13,7 +13,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # tests/repo_copy.py
 
 @pytest.fixture(scope="session")
 def derivation_json(tmp_path_factory):
-    from grainbreak import derivation
+    from grainbreak.symbolic import derivation
 
     d = tmp_path_factory.mktemp("derivation")
     path = d / "derivation.json"
@@ -31,3 +31,32 @@ def clean_build(tmp_path_factory):
     r = snakemake(work, "-j2")
     assert r.returncode == 0, r.output[-5000:]
     return work, r
+
+
+@pytest.fixture(scope="session")
+def cfg():
+    """config/config.yaml, validated, defaults filled in (grainbreak.config)."""
+    from grainbreak.config.validate import load_config
+    from grainbreak.core.paths import CONFIG_FILE
+
+    return load_config(CONFIG_FILE)
+
+
+@pytest.fixture(scope="session")
+def f64_py(derivation_json):
+    """The numpy module generated from the session's derivation artefact (a file path)."""
+    from grainbreak.symbolic import codegen
+
+    path = str(Path(derivation_json).with_name("closed_form.py"))
+    codegen.generate(derivation_json, path, key="tests")
+    return path
+
+
+@pytest.fixture(scope="session")
+def mp_py(derivation_json):
+    """The mpmath module generated from the session's derivation artefact (a file path)."""
+    from grainbreak.symbolic import codegen
+
+    path = str(Path(derivation_json).with_name("closed_form_mp.py"))
+    codegen.generate_mp(derivation_json, path, key="tests")
+    return path

@@ -27,7 +27,7 @@ import pytest
 import yaml
 from repo_copy import clone_build, snakemake, tree_state
 
-from grainbreak import transcription
+from grainbreak.paper import transcription
 from grainbreak.cli import main
 
 pytestmark = pytest.mark.slow

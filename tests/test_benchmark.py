@@ -2,15 +2,16 @@
 
 import pytest
 
-from grainbreak import artefacts, benchmark, params, precision
+from grainbreak.generated.loader import load_module
+from grainbreak.model import parameters as params
+from grainbreak.verify import benchmark
 
 
 @pytest.fixture(scope="module")
-def wp(derivation_json, tmp_path_factory):
-    cfg = params.load_config(artefacts.REPO + "/config/config.yaml")
-    p = params.resolve(cfg, "fig5")
-    mp = precision.mp_module(derivation_json, str(tmp_path_factory.mktemp("mp") / "closed_form_mp.py"))
-    return benchmark.work_precision(p, params.resolve_choices(cfg), mp, artefacts.derived_module(), repeats=1)
+def wp(cfg, f64_py, mp_py):
+    p = params.resolve(cfg, cfg["benchmarks"]["work_precision_set"])
+    return benchmark.work_precision(p, params.resolve_choices(cfg), load_module(mp_py), load_module(f64_py),
+                                    repeats=1)
 
 
 def test_exact_solvers_reach_the_reference(wp):
@@ -23,10 +24,10 @@ def test_exact_solvers_reach_the_reference(wp):
             assert r["err_Delta_b"] < 1e-12 and r["err_curve"] < 1e-12
 
 
-def test_fixed_step_error_respects_the_first_order_bound():
-    cfg = params.load_config(artefacts.REPO + "/config/config.yaml")
-    out = benchmark.fixed_step_order(params.resolve(cfg, "fig7_beta0.6"), params.resolve_choices(cfg),
-                                     "fig7_beta0.6", steps=(10, 40, 160))
+def test_fixed_step_error_respects_the_first_order_bound(cfg, f64_py):
+    name = cfg["benchmarks"]["fixed_step_order_set"]
+    out = benchmark.fixed_step_order(params.resolve(cfg, name), params.resolve_choices(cfg), name,
+                                     load_module(f64_py), steps=(10, 40, 160))
     for r in out["rows"]:
         assert r["err_curve"] <= r["bound_first_order"] * (1 + 1e-9)
     assert any(k.startswith("slip") or k.startswith("rolling") for k in out["events"])

@@ -18,7 +18,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from grainbreak import artefacts, closedform
+from grainbreak.core.paths import REPO
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
 from grainbreak.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -243,7 +245,8 @@ BAD = [
     case("minus-inf", lambda t: ["--set", "kL=-inf"], ["kL", "must be"]),
     case("overflow", lambda t: ["--set", "k1s=1e400"], ["k1s", "must be"]),
     case("zero-stiffness", lambda t: ["--set", "k1n=0"], ["k1n", "must be", "> 0"]),
-    case("zero-kL", lambda t: ["--set", "kL=0"], ["kL", "must be", "> 0"]),
+    case("negative-kL", lambda t: ["--set", "kL=-1"], ["kL", "must be", ">= 0"]),
+    case("subnormal", lambda t: ["--set", "C_S=1e-320"], ["C_S", "subnormal", "must be"]),
     case("negative-stiffness", lambda t: ["--set", "k2s=-5"], ["k2s", "must be", "> 0"]),
     case("negative-k2m", lambda t: ["--set", "k2m=-1e5"], ["k2m", "must be", "> 0"]),
     case("zero-R", lambda t: ["--set", "R=0"], ["R =", "must be", "> 0"]),
@@ -251,7 +254,9 @@ BAD = [
     case("negative-mu_s", lambda t: ["--set", "mu_s=-0.1"], ["mu_s", "must be", ">= 0"]),
     case("zero-alpha", lambda t: ["--set", "alpha=0"], ["alpha", "must be"]),
     case("negative-beta", lambda t: ["--set", "beta=-1"], ["beta", "must be"]),
-    case("zero-kL_over_k2s", lambda t: ["--set", "kL_over_k2s=0"], ["kL_over_k2s", "must be"]),
+    case("negative-kL_over_k2s", lambda t: ["--set", "kL_over_k2s=-1"], ["kL_over_k2s", "must be", ">= 0"]),
+    case("params-string-number", lambda t: ["--params", _write(t, "q.yaml", "k1n: '5e5'\n")],
+         ["--params", "k1n", "not a number", "YAML reads it as text"]),
     case("missing-equals", lambda t: ["--set", "k1n"], ["--set", "k1n", "NAME=VALUE"]),
     case("choice-missing-equals", lambda t: ["--choice", "theta_b_energy"], ["--choice", "NAME=VALUE"]),
     case("params-missing", lambda t: ["--params", str(t / "nope.yaml")], ["--params", "nope.yaml", "not found"]),

@@ -6,7 +6,11 @@ import json
 
 import pytest
 
-from grainbreak import artefacts, closedform, params
+from grainbreak.core.paths import REPO
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
+from grainbreak.model import parameters as params
+from grainbreak.config import validate as config
 from grainbreak.cli import main
 
 
@@ -36,7 +40,7 @@ def test_curve_closed_is_the_event_points(capsys):
     rc, out, _ = run(["curve", "--json"], capsys)
     assert rc == 0
     pts = json.loads(out)["points"]
-    cfg = params.load_config(artefacts.REPO + "/config/config.yaml")
+    cfg = config.load_config(REPO + "/config/config.yaml")
     res = closedform.breakage(artefacts.derived_module(), params.resolve(cfg, "fig5"), params.resolve_choices(cfg))
     assert [(p["Delta"], p["F"]) for p in pts] == [(0.0, 0.0), (res.Delta_b, res.F_b), (res.Delta_b, res.F_after)]
 

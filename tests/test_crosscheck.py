@@ -14,39 +14,45 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grainbreak import crosscheck as X
-from grainbreak import params
 from grainbreak.cli import QUICK
-from grainbreak.solver import solve
+from grainbreak.config import validate as config
+from grainbreak.model import parameters as params
+from grainbreak.solve.incremental import solve
+from grainbreak.verify.lammps import compare as X
+from grainbreak.verify.lammps import engine as XE
 
 REPO = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
-def p():
-    cfg = params.load_config(REPO / "config" / "config.yaml")
-    return params.resolve(cfg, "fig5")
+def settings(cfg):
+    return cfg["crosscheck"]
 
 
 @pytest.fixture(scope="module")
-def quick(p):
+def p(cfg, settings):
+    return params.resolve(cfg, settings["parameter_set"])
+
+
+@pytest.fixture(scope="module")
+def quick(p, settings):
     """The whole comparison with few increments and no repeats (about half a second)."""
-    return X.crosscheck(p, dict(X.DEFAULTS, **QUICK))
+    return X.crosscheck(p, dict(settings, **QUICK))
 
 
 def test_lammps_loads_without_environment_variables():
     code = ("import os; os.environ.pop('LD_LIBRARY_PATH', None); "
-            "from grainbreak.crosscheck import lammps_version; print(lammps_version())")
+            "from grainbreak.verify.lammps.engine import lammps_version; print(lammps_version())")
     env = {k: v for k, v in __import__("os").environ.items() if k != "LD_LIBRARY_PATH"}
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
     assert int(r.stdout.strip()) >= 20230802  # bpm/rotational with `smooth no`, granular rolling sds
 
 
-def test_bond_forces_read_from_lammps_match_the_solver_at_small_push(p):
+def test_bond_forces_read_from_lammps_match_the_solver_at_small_push(p, settings):
     """The driver's split of LAMMPS's bond forces into F^n, F^s (signs of contact.py) and its moments."""
-    d = 0.02 * X._dmax(p, 1.0)
-    run = X.run_lammps(p, dmax=d, **dict(X.DEFAULTS, loading_steps=20000, checks=20, rate_check=False))
+    d = 0.02 * X.dmax_for(p, 1.0)
+    run = XE.run_lammps(p, dmax=d, **dict(settings, loading_steps=20000, checks=20, rate_check=False))
     last = [q for q in run["points"] if "bonds" in q][-1]
     curve = solve(p, dmax=last["Delta"], steps=1, **X.SOLVER_OPTIONS)
     scale = np.max(np.abs(curve.forces[-1][:3, :2]))
@@ -81,7 +87,7 @@ def test_quick_comparison_record_is_complete(quick, tmp_path):
     assert not quick["lateral_cap_reached_in_lammps"] and not quick["solver"]["lateral_cap_reached"]
     assert not quick["solver"]["base_contacts_in_tension"]
     json.dumps(quick, allow_nan=False)  # plain JSON, no NaN
-    from grainbreak.figures import plot_crosscheck
+    from grainbreak.outputs.plots import plot_crosscheck
 
     plot_crosscheck(quick, tmp_path / "x.pdf", tmp_path / "x.png")
     assert (tmp_path / "x.png").stat().st_size > 10000
@@ -98,7 +104,7 @@ def test_the_solver_conventions_lammps_cannot_follow_move_F_after(quick):
 def test_mapping_uses_the_effective_radius(p):
     """LAMMPS's rolling torque k_roll R_eff^2 dw and cap R_eff mu_roll F with R_eff = R/2 must equal
     (17)'s k2m R^2 dw and mu_m R F."""
-    m = X.lammps_coefficients(p)
+    m = XE.lammps_coefficients(p)
     Reff = p["R"] / 2
     assert m["pair rolling k_roll"][0] * Reff**2 == pytest.approx(p["k2m"] * p["R"] ** 2, rel=1e-15)
     assert m["pair rolling mu_roll"][0] * Reff == pytest.approx(p["mu_m"] * p["R"], rel=1e-15)
@@ -108,7 +114,7 @@ def test_mapping_uses_the_effective_radius(p):
 def test_broken_history_breakage_keeps_the_energy_balance(p):
     """With the new springs unstretched at breakage the bonds' shear and rolling energy is released:
     E_before = E_after + D_drop + E_released still holds, and the work balance per step too."""
-    d = 1.6 * X._dmax(p, 1.0)
+    d = 1.6 * X.dmax_for(p, 1.0)
     for bh in ("reference", "breakage"):
         c = solve(p, dmax=d, steps=100, rotations="free", broken_tension="none", broken_history=bh)
         b = c.breakage
@@ -121,23 +127,23 @@ def test_broken_history_breakage_keeps_the_energy_balance(p):
 
 @pytest.mark.parametrize("key, value, message", [
     ("checks", 5, r"crosscheck.checks = 5: must be a whole number in \[10, "),
-    ("timestep_fraction", 0.5, r"crosscheck.timestep_fraction = 0.5: must be a number in \(0.0, 0.1\]"),
+    ("timestep_fraction", 0.5, r"crosscheck.timestep_fraction = 0.5: must be a number in \(0, 0.1\]"),
     ("parameter_set", "fig9", r"crosscheck.parameter_set = 'fig9': must name one of parameter_sets"),
     ("rate_check", 1, r"crosscheck.rate_check = 1: must be true or false"),
     ("loadingsteps", 1, r"crosscheck.loadingsteps: unknown key"),
 ])
 def test_bad_settings_refused(key, value, message):
-    cfg = params.load_config(REPO / "config" / "config.yaml")
+    cfg = config.load_config(REPO / "config" / "config.yaml")
     cfg["crosscheck"] = dict(cfg["crosscheck"], **{key: value})
-    with pytest.raises(params.ParamError, match=message):
-        params.validate_config(cfg, "config.yaml")
+    with pytest.raises(config.ConfigError, match=message):
+        config.validate_config(cfg, "config.yaml")
 
 
 def test_missing_lammps_is_reported_not_crashed(monkeypatch):
-    monkeypatch.setattr(X, "_LAMMPS", None)
+    monkeypatch.setattr(XE, "_LAMMPS", None)
     monkeypatch.setitem(sys.modules, "lammps", None)  # import lammps -> ImportError
-    with pytest.raises(X.CrosscheckUnavailable, match="pip install -r environment.lock"):
-        X.import_lammps()
+    with pytest.raises(XE.CrosscheckUnavailable, match="pip install -r environment.lock"):
+        XE.import_lammps()
 
 
 def test_cli_quick(tmp_path):

@@ -6,9 +6,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from grainbreak import artefacts, closedform, derivation, geometry
-from grainbreak import contact as cl
-from grainbreak.symbols import S
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
+from grainbreak.symbolic import derivation
+from grainbreak.model import geometry
+from grainbreak.model import contact as cl
+from grainbreak.symbolic.symbols import S
 
 STIFF = ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL")
 

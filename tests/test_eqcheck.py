@@ -12,8 +12,15 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from grainbreak import artefacts, derivation, eqcheck, transcription
-from grainbreak.parsing import ParseError, parse
+from grainbreak.audit import check as eqcheck
+from grainbreak.audit.context import Context
+from grainbreak.audit.correction import replace_at, tree_paths
+from grainbreak.audit.numeric import ev, rand_values, rel_diff
+from grainbreak.generated import cache as artefacts
+from grainbreak.paper import transcription
+from grainbreak.symbolic import derivation
+from grainbreak.symbolic.parsing import ParseError, parse
+from grainbreak.symbolic.symbols import S
 
 
 @pytest.fixture(scope="module")
@@ -22,12 +29,12 @@ def setup():
     syms = transcription.load_symbols()
     der = derivation.derive()
     derived = {k: q.expr for k, q in der.quantities.items()}
-    ctx = eqcheck.Context(derived, syms, eqs)
+    ctx = Context(derived, syms, eqs)
     return eqs, syms, derived, ctx
 
 
 def first_add(expr):
-    for path, node in eqcheck._paths(expr):
+    for path, node in tree_paths(expr):
         if isinstance(node, sp.Add) and len(node.args) >= 2:
             return path, node
     raise AssertionError("no sum to plant an error in")
@@ -43,7 +50,7 @@ def plant(expr, how):
     elif how == "drop":
         args = args[1:]
     new = sp.Add(*args, evaluate=False) if len(args) > 1 else args[0]
-    return eqcheck._replace(expr, path, new)
+    return replace_at(expr, path, new)
 
 
 PLANT_TARGETS = [("27", "dpsi43_du"), ("30", "dpsi31_dv"), ("33", "eq33_dv"), ("34", "F"),
@@ -70,8 +77,8 @@ def test_planted_error_is_caught(setup, target, how):
         # the proposed correction must agree with the reference, like the untouched item does
         fixed = parse(got.corrected.split("=", 1)[1] if "=" in got.corrected else got.corrected, ctx.names)
         good = item.rhs if item.rhs is not None else item.expr
-        env = eqcheck._rand_values(fixed.free_symbols | good.free_symbols, np.random.default_rng(0))
-        assert eqcheck.rel_diff(eqcheck.ev(fixed, env), eqcheck.ev(good, env)) < 1e-9
+        env = rand_values(fixed.free_symbols | good.free_symbols, np.random.default_rng(0))
+        assert rel_diff(ev(fixed, env), ev(good, env)) < 1e-9
 
 
 def test_untouched_items_stay_consistent_next_to_a_planted_one(setup):
@@ -102,7 +109,7 @@ def test_dimension_check_catches_a_planted_unit_error(setup):
     eq = eqs["16"]
     item = copy.copy(eq.items["M"])
     assert eqcheck.check_item(eq, item, ctx).status == "consistent"
-    item.rhs = sp.Mul(item.rhs, sp.Pow(eqcheck.S("R"), -1, evaluate=False), evaluate=False)  # M = k1m R dw
+    item.rhs = sp.Mul(item.rhs, sp.Pow(S("R"), -1, evaluate=False), evaluate=False)  # M = k1m R dw
     got = eqcheck.check_item(eq, item, ctx)
     assert got.status != "consistent"
     assert "left" in got.dimension and "right" in got.dimension
@@ -166,5 +173,5 @@ def test_printed_module_reads_the_transcription():
     mod = artefacts.printed_module()
     f, args = mod.FUNCTIONS["K1e"]
     vals = {a: 1.0 + 0.1 * i for i, a in enumerate(args)}
-    want = float(eqs["35"].items["K1e"].rhs.evalf(subs={eqcheck.S(a): v for a, v in vals.items()}))
+    want = float(eqs["35"].items["K1e"].rhs.evalf(subs={S(a): v for a, v in vals.items()}))
     assert float(f(*[vals[a] for a in args])) == pytest.approx(want, rel=1e-12)

@@ -3,7 +3,13 @@
 import numpy as np
 import pytest
 
-from grainbreak import artefacts, closedform, events, params, solver
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
+from grainbreak.solve import events
+from grainbreak.model import parameters as params
+from grainbreak.config import validate as config
+from grainbreak.solve import incremental as solver
+from grainbreak.solve.kinematics import Q_NAMES
 
 SETS = ("fig5", "fig7_beta0.6")
 ROT = ("free", "locked")
@@ -11,7 +17,7 @@ ROT = ("free", "locked")
 
 @pytest.fixture(scope="module")
 def cfg():
-    return params.load_config("config/config.yaml")
+    return config.load_config("config/config.yaml")
 
 
 def pset(cfg, name):
@@ -51,7 +57,7 @@ def test_matches_incremental(cfg, name, rotations, tension):
     # the event points themselves: F_at reproduces F there, with the drop
     assert e.F_at(np.array([eb["Delta_b"]]), side="left")[0] == pytest.approx(eb["F_b"], rel=1e-14)
     assert e.F_at(np.array([eb["Delta_b"]]), side="right")[0] == pytest.approx(eb["F_after"], rel=1e-14)
-    assert e.q.shape == (len(e.Delta_push), len(solver.Q_NAMES[rotations]))
+    assert e.q.shape == (len(e.Delta_push), len(Q_NAMES[rotations]))
     assert e.Delta_push[0] == 0.0 and e.Delta_push[-1] == pytest.approx(c.Delta_push[-1], rel=1e-15)
     assert np.all(np.diff(e.Delta_push) >= 0)
     d = e.to_dict()

@@ -3,20 +3,27 @@
 import pytest
 import sympy as sp
 
-from grainbreak import artefacts, closedform, eqcheck, homogenization as H, params, solver, transcription
+from grainbreak.audit.indices import ctx_sec3, expand_index
+from grainbreak.config import validate as config
+from grainbreak.generated import cache as artefacts
+from grainbreak.model import homogenization as H
+from grainbreak.model import parameters as params
+from grainbreak.paper import transcription
+from grainbreak.solve import closedform
+from grainbreak.solve import incremental as solver
+from grainbreak.symbolic.symbols import S
 
 CH = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
 
 
 @pytest.fixture(scope="module")
-def cfg():
-    return params.load_config(artefacts.REPO + "/config/config.yaml")
+def sec3(cfg):
+    return cfg["sec3"]
 
 
-def test_closed_form_path_equals_locked_solver_before_breakage(cfg):
+def test_closed_form_path_equals_locked_solver_before_breakage(cfg, sec3):
     """Same kinematics (omega = 0, (23)) -> the same Sec. 3 quantities at the breakage point."""
     p = params.resolve(cfg, "fig6_alpha3")
-    sec3 = H.check_sec3({})
     res = closedform.breakage(artefacts.derived_module(), p, CH)
     cf = H.closed_form_path(p, sec3, res)[1]  # just before breakage
     curve = solver.solve(p, dmax=1.2 * res.Delta_b, steps=12, rotations="locked")
@@ -25,15 +32,15 @@ def test_closed_form_path_equals_locked_solver_before_breakage(cfg):
         assert sv[k] == pytest.approx(cf[k], rel=1e-8), k
 
 
-def test_stress_formula_is_the_transcribed_56():
+def test_stress_formula_is_the_transcribed_56(sec3):
     """homogenization's sigma_1, sigma_2 = the index expansion of paper/equations/eq56.yaml in
     principal axes (eps_12 = eps_21 = 0), with its own e1, e2, X."""
     eq = transcription.load_equations(ids=["56"])["56"].items["sigma"]
-    ctx = eqcheck._ctx_sec3()
+    ctx = ctx_sec3()
     e1, e2, X = sp.symbols("e1 e2 X", real=True)
     comps = {}
     for i in (1, 2):
-        val, _ = eqcheck.expand_index(eq.rhs, {"i": i, "j": i}, ctx)
+        val, _ = expand_index(eq.rhs, {"i": i, "j": i}, ctx)
         comps[i] = val
     en = {(1, 1): e1, (2, 2): e2, (1, 2): 0, (2, 1): 0}
     t1 = sp.Symbol("t1", real=True)
@@ -43,7 +50,7 @@ def test_stress_formula_is_the_transcribed_56():
         rep[sp.Symbol(f"eps{a}{b}", real=True)] = v
         rep[sp.Symbol(f"eps_pn{a}{b}", real=True)] = 0
         rep[sp.Symbol(f"eps_pt{a}{b}", real=True)] = v - et[a, b]
-    N, R, V, kn, kt = (eqcheck.S(n) for n in ("N", "R", "V", "kn", "kt"))
+    N, R, V, kn, kt = (S(n) for n in ("N", "R", "V", "kn", "kt"))
     C = N * R**2 / (4 * V)
     want = {1: C * (kn * (3 * e1 + e2) - kt * X), 2: C * (kn * (e1 + 3 * e2) + kt * X)}
     for i in (1, 2):
@@ -53,15 +60,13 @@ def test_stress_formula_is_the_transcribed_56():
     forces = {c.name: (0.0, 0.0, 0.0) for c in H.CONTACTS}
     forces["5-3"] = (-2e-6, 0.0, 0.0)
     forces["4-3"] = (-3e-6, 1e-6, 0.0)
-    out = H.element(p, H.check_sec3({}), 0.0, -1e-6, forces, False, 1e-6)
-    sec3 = H.check_sec3({})
+    out = H.element(p, sec3, 0.0, -1e-6, forces, False, 1e-6)
     Cn = sec3["contacts_per_particle"] * p["R"] ** 2 / (4 * H.cell_area(sec3, p["R"]))
     assert out["sigma1"] == pytest.approx(Cn * (p["k1n"] * (3 * out["e1_n"] + out["e2_n"]) - p["k1s"] * out["X_t"]))
 
 
-def test_scaling_stiffness_leaves_stress_at_breakage(cfg):
+def test_scaling_stiffness_leaves_stress_at_breakage(cfg, sec3):
     p = params.resolve(cfg, "fig6_alpha3")
-    sec3 = H.check_sec3({})
     mod = artefacts.derived_module()
     a = H.closed_form_path(p, sec3, closedform.breakage(mod, p, CH))[1]
     q = dict(p)
@@ -74,18 +79,19 @@ def test_scaling_stiffness_leaves_stress_at_breakage(cfg):
     assert b["eps2"] == pytest.approx(a["eps2"] / 10, rel=1e-10)
 
 
-def test_average_stress_is_compressive_and_close_to_56_in_the_elastic_stage(cfg):
+def test_average_stress_is_compressive_and_close_to_56_in_the_elastic_stage(cfg, sec3):
     """A cross-check, not an identity: both stresses of the element, same sign, within 5 % (fig6 sets)."""
     for name in ("fig6_alpha1.5", "fig6_alpha3"):
         p = params.resolve(cfg, name)
         res = closedform.breakage(artefacts.derived_module(), p, CH)
-        pt = H.closed_form_path(p, H.check_sec3({}), res)[1]
+        pt = H.closed_form_path(p, sec3, res)[1]
         assert pt["sigma_d"] < 0 and pt["sigma_d_avg"] < 0
         assert pt["sigma_d_avg"] == pytest.approx(pt["sigma_d"], rel=0.05)
 
 
 @pytest.mark.parametrize("bad, key", [({"cell_area": -1}, "cell_area"), ({"contacts_per_particle": 0}, "contacts"),
                                       ({"stiffness_in_56": "k3"}, "stiffness_in_56"), ({"nope": 1}, "nope")])
-def test_bad_sec3_choice(bad, key):
-    with pytest.raises(ValueError, match=key):
-        H.check_sec3(bad)
+def test_bad_sec3_choice(bad, key, cfg):
+    raw = {**cfg, "sec3": {**cfg["sec3"], **bad}}
+    with pytest.raises(config.ConfigError, match=key):
+        config.validate_config(raw)

@@ -6,7 +6,9 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from grainbreak import artefacts, closedform, solver
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
+from grainbreak.solve import incremental as solver
 
 CH = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
 STIFF = ("k1n", "k1s", "k1m", "k2n", "k2s", "k2m", "kL")

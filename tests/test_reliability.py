@@ -26,7 +26,7 @@ from pathlib import Path
 import pytest
 from repo_copy import copy_repo, env_for, snakemake, tree_hashes
 
-from grainbreak import manifest
+from grainbreak.outputs import manifest
 
 pytestmark = pytest.mark.slow
 

@@ -4,7 +4,8 @@ import json
 import subprocess
 import sys
 
-from grainbreak import artefacts
+from grainbreak.core.paths import REPO
+from grainbreak.generated import cache as artefacts
 
 
 def test_fig5_data_path_imports_no_sympy(tmp_path):
@@ -12,15 +13,23 @@ def test_fig5_data_path_imports_no_sympy(tmp_path):
     printed = artefacts.printed_module().__file__
     code = f"""
 import json, sys
-from grainbreak import codegen, params
-from grainbreak.figures import fig5_data, plot_fig5
-cfg = params.load_config({str(artefacts.REPO + '/config/config.yaml')!r})
-p = params.resolve(cfg, "fig5")
-data = fig5_data(codegen.load_module({derived!r}, "d"), codegen.load_module({printed!r}, "p"), p,
-                 params.resolve_choices(cfg))
+from grainbreak.generated import loader as codegen
+from grainbreak.model import parameters as params
+from grainbreak.config import validate as config
+from grainbreak.outputs.figdata import fig5_data
+from grainbreak.outputs.figures import plot_fig5
+cfg = config.load_config({str(REPO + '/config/config.yaml')!r})
+fig = cfg["figures"]["fig5"]
+p = params.resolve(cfg, fig["parameter_set"])
+data = fig5_data(codegen.load_module({derived!r}), codegen.load_module({printed!r}), p,
+                 params.resolve_choices(cfg), fig["delta_max_over_delta_b"])
 plot_fig5(data, {str(tmp_path / 'f.pdf')!r}, {str(tmp_path / 'f.png')!r})
-from grainbreak import events, homogenization, solver  # the Fig. 6/7 data path
-from grainbreak.figures import plot_sec3, plot_work_precision, sec3_data
+from grainbreak.solve import events
+from grainbreak.model import homogenization
+from grainbreak.solve import incremental as solver
+from grainbreak.outputs.figdata import sec3_data
+from grainbreak.outputs.figures import plot_sec3
+from grainbreak.outputs.plots import plot_work_precision
 print(json.dumps({{"sympy": "sympy" in sys.modules, "F_b": data["sets"]["derived"]["result"]["F_b"]}}))
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -19,8 +19,15 @@ import math
 import numpy as np
 import pytest
 
-from grainbreak import artefacts, closedform, derivation, params, solver
-from grainbreak.geometry import CONTACTS
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
+from grainbreak.symbolic import derivation
+from grainbreak.model import parameters as params
+from grainbreak.config import validate as config
+from grainbreak.core.errors import SolverError
+from grainbreak.solve import incremental as solver
+from grainbreak.solve import newton
+from grainbreak.model.geometry import CONTACTS
 
 # beta = 1: rn_32 = 0 (3-2 neither opens nor closes) and the closed form divides by zero for the
 # tension Delta_b, which it then reports unreachable -- expected, not a solver matter.
@@ -33,7 +40,7 @@ I43, I42, I32 = 0, 1, 2
 
 @pytest.fixture(scope="module")
 def cfg():
-    return params.load_config("config/config.yaml")
+    return config.load_config("config/config.yaml")
 
 
 @pytest.fixture(scope="module")
@@ -318,19 +325,13 @@ def test_bad_options_name_the_key(cfg, kw, key):
 
 
 def test_non_convergence_raises_solver_error(cfg, monkeypatch):
-    monkeypatch.setattr(solver, "MAXIT", 0)
-    with pytest.raises(solver.SolverError, match=r"step 1 .*contact .*did not converge") as err:
+    monkeypatch.setattr(newton, "MAXIT", 0)
+    with pytest.raises(SolverError, match=r"step 1 .*contact .*did not converge") as err:
         solver.solve(pset(cfg, "fig5"), dmax=1e-6, steps=5, rotations="free")
     assert err.value.step == 1
 
 
 # --- bookkeeping --------------------------------------------------------------------------------------
-
-def test_stiffness_table_is_the_derivations():
-    for c in CONTACTS:
-        for stage in ("pre", "post"):
-            mine = tuple("0" if k is None else k for k in solver.STIFFNESS[(c.kind, stage)])
-            assert tuple(str(k) for k in derivation.stiffness(c, stage)) == mine, (c.name, stage)
 
 
 def test_to_dict_is_json(cfg):

@@ -2,12 +2,16 @@
 
 import pytest
 
-from grainbreak import artefacts, params, studies
+from grainbreak.config import validate as config
+from grainbreak.generated import cache as artefacts
+from grainbreak.model import parameters as params
+from grainbreak.outputs import studies
+from grainbreak.solve import closedform
 
 
-@pytest.fixture(scope="module")
-def cfg():
-    return params.load_config(artefacts.REPO + "/config/config.yaml")
+def check_study(name, entry, cfg):
+    """A study entry through the very validation the workflow runs: the filled-in study."""
+    return config.validate_config({**cfg, "studies": {name: entry}})["studies"][name]
 
 
 @pytest.mark.parametrize("entry, needle", [
@@ -28,20 +32,20 @@ def cfg():
     ({"base": "fig5", "vary": {"alpha": [2.0]}, "chunks": 0}, "chunks"),
 ])
 def test_bad_study_is_refused_with_its_name(cfg, entry, needle):
-    with pytest.raises(studies.StudyError) as err:
-        studies.check_study("my_study", entry, cfg)
+    with pytest.raises(config.ConfigError) as err:
+        check_study("my_study", entry, cfg)
     msg = str(err.value)
     assert "my_study" in msg and needle in msg and "\n" not in msg
 
 
 def test_bad_study_refused_by_the_config_validation(cfg):
     bad = {**cfg, "studies": {"x": {"base": "fig5", "vary": {"alpha": {"lin": [2.0, 1.0, 3]}}}}}
-    with pytest.raises(params.ParamError, match="studies.x"):
-        params.validate_config(bad)
+    with pytest.raises(config.ConfigError, match="studies.x"):
+        config.validate_config(bad)
 
 
 def test_sweep_and_chunks_cover_every_point_once(cfg):
-    st = studies.check_study("m", {"base": "fig5", "vary": {"alpha": {"lin": [1.0, 4.0, 7]},
+    st = check_study("m", {"base": "fig5", "vary": {"alpha": {"lin": [1.0, 4.0, 7]},
                                                              "beta": [0.5, 2.0]}, "chunks": 3}, cfg)
     pts = studies.points(st)
     assert len(pts) == 14
@@ -50,9 +54,7 @@ def test_sweep_and_chunks_cover_every_point_once(cfg):
 
 
 def test_a_point_reproduces_the_closed_form(cfg):
-    from grainbreak import closedform
-
-    st = studies.check_study("s", {"base": "fig5", "vary": {"beta": [0.6]}}, cfg)
+    st = check_study("s", {"base": "fig5", "vary": {"beta": [0.6]}}, cfg)
     row, _ = studies.evaluate_point(cfg, st, {"beta": 0.6}, artefacts.derived_module())
     ref = closedform.breakage(artefacts.derived_module(), params.resolve(cfg, "fig5", {"beta": 0.6}),
                               params.resolve_choices(cfg))

@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from grainbreak import artefacts, closedform
+from grainbreak.generated import cache as artefacts
+from grainbreak.solve import closedform
 
 CH = {"theta_b_energy": "paper_38", "broken_contact_tension": "spring"}
 

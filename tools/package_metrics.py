@@ -39,8 +39,10 @@ def _resolve(mod: str, is_pkg: bool, node: ast.ImportFrom) -> str:
 
 
 def imports(mods: dict[str, Path]):
-    """(edges {module: {imported grainbreak modules}}, private uses, function-level imports)."""
+    """(edges {module: {imported grainbreak modules}}, private uses, function-level imports as
+    (where, internal?))."""
     edges, private, local = {}, [], []
+    src_pkg = min(mods, key=len)
     for mod, path in mods.items():
         tree = ast.parse(path.read_text(), str(path))
         is_pkg = path.name == "__init__.py"
@@ -52,7 +54,9 @@ def imports(mods: dict[str, Path]):
                 d = depth + isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda))
                 if isinstance(child, (ast.Import, ast.ImportFrom)):
                     if depth:
-                        local.append(f"{mod}:{child.lineno}")
+                        internal = isinstance(child, ast.ImportFrom) and (child.level or (child.module or "").startswith(
+                            src_pkg)) or isinstance(child, ast.Import) and any(a.name.startswith(src_pkg) for a in child.names)
+                        local.append((f"{mod}:{child.lineno}", internal))
                     if isinstance(child, ast.Import):
                         for a in child.names:
                             if a.name in mods:
@@ -124,7 +128,9 @@ def metrics(src: Path) -> dict:
     return {"modules": len(mods), "largest_module": big, "largest_module_lines": sizes[big],
             "modules_over_400_lines": sorted(m for m, n in sizes.items() if n > 400),
             "import_cycles": len(cyc), "cycles": cyc, "private_cross_imports": len(private),
-            "private_uses": private, "function_level_imports": len(local)}
+            "private_uses": private, "function_level_imports": len(local),
+            "function_level_imports_internal": sum(1 for _, internal in local if internal),
+            "function_level_internal": [w for w, internal in local if internal]}
 
 
 def main(argv=None):
@@ -137,12 +143,14 @@ def main(argv=None):
         print(json.dumps(m, indent=1))
         return 0
     for k in ("modules", "largest_module", "largest_module_lines", "modules_over_400_lines", "import_cycles",
-              "private_cross_imports", "function_level_imports"):
+              "private_cross_imports", "function_level_imports", "function_level_imports_internal"):
         print(f"{k}: {m[k]}")
     for c in m["cycles"]:
         print("cycle:", " -> ".join(c))
     for p in m["private_uses"]:
         print("private:", p)
+    for w in m["function_level_internal"]:
+        print("function-level import of grainbreak:", w)
     return 0
 
 

@@ -1,126 +1,559 @@
-$schema: "https://json-schema.org/draft/2020-12/schema"
-description: grainbreak configuration (config/config.yaml)
-type: object
+$schema: https://json-schema.org/draft/2020-12/schema
+$comment: Generated from grainbreak.config.schema (python -m grainbreak.config.schema --write); do not edit by hand.
+$defs:
+  Benchmarks:
+    additionalProperties: false
+    description: 'results/benchmarks/: the stress test''s size, the random seed, the throughput sample, the sets.'
+    properties:
+      stress_test_n:
+        default: 2000
+        description: random parameter sets of the stress test
+        minimum: 1
+        title: Stress Test N
+        type: integer
+      seed:
+        default: 0
+        description: random seed
+        minimum: 0
+        title: Seed
+        type: integer
+      throughput_n:
+        default: 1000000
+        description: parameter sets of the vectorized throughput sample
+        minimum: 1
+        title: Throughput N
+        type: integer
+      work_precision_set:
+        anyOf:
+        - description: 'the set of the work-precision benchmark (default: Fig. 5''s)'
+          type: string
+        - type: 'null'
+        default: null
+        title: Work Precision Set
+      fixed_step_order_set:
+        anyOf:
+        - description: 'a set with kinks between the solver''s nodes (default: Fig. 7''s first)'
+          type: string
+        - type: 'null'
+        default: null
+        title: Fixed Step Order Set
+      stress_test_sets:
+        anyOf:
+        - description: 'sets given by alpha, beta, k2s that join the stress test''s edge cases (default: Fig. 5''s
+            and Fig. 7''s first)'
+          items:
+            type: string
+          minItems: 1
+          type: array
+        - type: 'null'
+        default: null
+        title: Stress Test Sets
+    title: Benchmarks
+    type: object
+  Choices:
+    additionalProperties: false
+    description: 'Values the paper leaves open, gives twice or leaves ambiguous: each our named choice.'
+    properties:
+      mu_m:
+        description: 1; moment friction coefficient
+        minimum: 0.0
+        title: Mu M
+        type: number
+      kL_over_k2s:
+        description: 1; kL / k2s (our choice; the paper gives no kL)
+        minimum: 0.0
+        title: Kl Over K2S
+        type: number
+      muL_sigmaL:
+        description: N/m; lateral cap per unit radius
+        minimum: 0.0
+        title: Mul Sigmal
+        type: number
+      theta_b_energy:
+        description: which rotational energy enters (40)
+        enum:
+        - paper_38
+        - all_contacts
+        title: Theta B Energy
+      broken_contact_tension:
+        description: does a broken contact carry tension ((14))
+        enum:
+        - spring
+        - none
+        title: Broken Contact Tension
+    required:
+    - mu_m
+    - kL_over_k2s
+    - muL_sigmaL
+    - theta_b_energy
+    - broken_contact_tension
+    title: Choices
+    type: object
+  Crosscheck:
+    additionalProperties: false
+    description: The optional cross-check against LAMMPS (docs/crosscheck.md).
+    properties:
+      parameter_set:
+        anyOf:
+        - description: 'a parameter set (default: the Fig. 5 set)'
+          type: string
+        - type: 'null'
+        default: null
+        title: Parameter Set
+      dmax_over_delta_b:
+        default: 1.6
+        description: final push / the solver's Delta_b
+        exclusiveMinimum: 1
+        maximum: 10
+        title: Dmax Over Delta B
+        type: number
+      loading_steps:
+        default: 400000
+        description: LAMMPS time steps from Delta = 0 to dmax
+        maximum: 100000000
+        minimum: 1000
+        title: Loading Steps
+        type: integer
+      checks:
+        default: 400
+        description: criterion checks (recorded points) over the loading
+        maximum: 1000000
+        minimum: 10
+        title: Checks
+        type: integer
+      relax_steps:
+        default: 20000
+        description: time steps at fixed Delta after the bonds are deleted
+        maximum: 100000000
+        minimum: 0
+        title: Relax Steps
+        type: integer
+      timestep_fraction:
+        default: 0.025
+        description: dt / shortest period 2 pi sqrt(m / k_max)
+        exclusiveMinimum: 0
+        maximum: 0.1
+        title: Timestep Fraction
+        type: number
+      cundall_damping:
+        default: 0.7
+        description: fix damping/cundall coefficient (forces and torques)
+        exclusiveMinimum: 0
+        maximum: 1
+        title: Cundall Damping
+        type: number
+      density:
+        default: 2650.0
+        description: kg/m^3; the mass only sets the time scale
+        exclusiveMinimum: 0
+        maximum: 1000000.0
+        title: Density
+        type: number
+      solver_steps:
+        default: 400
+        description: steps of the incremental solver on the same push
+        maximum: 100000
+        minimum: 10
+        title: Solver Steps
+        type: integer
+      rate_check:
+        default: true
+        description: repeat the LAMMPS run at half the loading rate
+        title: Rate Check
+        type: boolean
+      scaling_factor:
+        default: 10.0
+        description: 'repeat with every stiffness x this (0: off)'
+        maximum: 1000000.0
+        minimum: 0
+        title: Scaling Factor
+        type: number
+    title: Crosscheck
+    type: object
+  Fig5:
+    additionalProperties: false
+    properties:
+      parameter_set:
+        description: the parameter set of Fig. 5
+        title: Parameter Set
+        type: string
+      delta_max_over_delta_b:
+        default: 1.25
+        description: x-axis extent / the larger breakage displacement of the two equation sets
+        exclusiveMinimum: 1
+        maximum: 10
+        title: Delta Max Over Delta B
+        type: number
+    required:
+    - parameter_set
+    title: Fig5
+    type: object
+  Figures:
+    additionalProperties: false
+    properties:
+      fig5:
+        $ref: '#/$defs/Fig5'
+      fig6:
+        $ref: '#/$defs/Sec3Figure'
+      fig7:
+        $ref: '#/$defs/Sec3Figure'
+    required:
+    - fig5
+    - fig6
+    - fig7
+    title: Figures
+    type: object
+  PaperConstants:
+    additionalProperties: false
+    description: Values printed in Sec. 4 that we take as printed (units converted to SI where printed wrongly).
+    properties:
+      R:
+        description: m; disc radius
+        exclusiveMinimum: 0.0
+        title: R
+        type: number
+      C_N:
+        description: N; tensile strength
+        exclusiveMinimum: 0.0
+        title: C N
+        type: number
+      C_S:
+        description: N; brittle shear strength
+        exclusiveMinimum: 0.0
+        title: C S
+        type: number
+      mu_s:
+        description: 1; sliding friction coefficient
+        minimum: 0.0
+        title: Mu S
+        type: number
+      M_C:
+        description: N*m; moment strength
+        exclusiveMinimum: 0.0
+        title: M C
+        type: number
+    required:
+    - R
+    - C_N
+    - C_S
+    - mu_s
+    - M_C
+    title: PaperConstants
+    type: object
+  ParameterSet:
+    additionalProperties: false
+    description: k2s and the ratios of Sec. 4; any model symbol may also be given directly and then wins.
+    properties:
+      k2s:
+        description: N/m; shear stiffness after breakage
+        exclusiveMinimum: 0.0
+        title: K2S
+        type: number
+      alpha:
+        anyOf:
+        - description: 1; k1/k2 ratio of Sec. 4
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Alpha
+      beta:
+        anyOf:
+        - description: 1; k2n/k2s ratio of Sec. 4
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Beta
+      kL_over_k2s:
+        anyOf:
+        - description: 1; kL / k2s (our choice; the paper gives no kL)
+          minimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Kl Over K2S
+      R:
+        anyOf:
+        - description: m; disc radius
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: R
+      k1n:
+        anyOf:
+        - description: N/m; normal stiffness before breakage
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: K1N
+      k1s:
+        anyOf:
+        - description: N/m; shear stiffness before breakage
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: K1S
+      k1m:
+        anyOf:
+        - description: N/m; rotational coefficient before breakage
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: K1M
+      k2n:
+        anyOf:
+        - description: N/m; normal stiffness after breakage
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: K2N
+      k2m:
+        anyOf:
+        - description: N/m; rotational coefficient after breakage
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: K2M
+      kL:
+        anyOf:
+        - description: 'N/m; lateral spring coefficient (0: no lateral support)'
+          minimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Kl
+      mu_s:
+        anyOf:
+        - description: 1; sliding friction coefficient
+          minimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Mu S
+      mu_m:
+        anyOf:
+        - description: 1; moment friction coefficient
+          minimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Mu M
+      muL_sigmaL:
+        anyOf:
+        - description: N/m; lateral cap per unit radius
+          minimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: Mul Sigmal
+      C_N:
+        anyOf:
+        - description: N; tensile strength
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: C N
+      C_S:
+        anyOf:
+        - description: N; brittle shear strength
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: C S
+      M_C:
+        anyOf:
+        - description: N*m; moment strength
+          exclusiveMinimum: 0.0
+          type: number
+        - type: 'null'
+        default: null
+        title: M C
+    required:
+    - k2s
+    title: ParameterSet
+    type: object
+  Sec3:
+    additionalProperties: false
+    description: 'Sec. 3 homogenization: what the paper leaves open in (44)-(56).'
+    properties:
+      contacts_per_particle:
+        default: 4
+        description: N of (56)
+        minimum: 1
+        title: Contacts Per Particle
+        type: integer
+      cell_area:
+        default: hexagonal
+        description: 'V of (56): ''hexagonal'' (2 sqrt(3) R^2) or an area in m^2'
+        oneOf:
+        - enum:
+          - hexagonal
+        - exclusiveMinimum: 0
+          type: number
+        title: Cell Area
+      stiffness_in_56:
+        default: current
+        description: 'kn, kt of (56): the current ones (k1 before breakage) or k2'
+        enum:
+        - current
+        - k2
+        title: Stiffness In 56
+      tangential_from:
+        default: 4-3
+        description: which of (54), (55) gives eps2^pt - eps1^pt
+        enum:
+        - 4-3
+        - 1-3
+        - mean
+        title: Tangential From
+      eps1_sign:
+        default: literal
+        description: (44) as printed, or lateral expansion counted positive
+        enum:
+        - literal
+        - expansion_positive
+        title: Eps1 Sign
+    title: Sec3
+    type: object
+  Sec3Figure:
+    additionalProperties: false
+    properties:
+      parameter_sets:
+        description: the parameter sets drawn, in order
+        items:
+          type: string
+        minItems: 1
+        title: Parameter Sets
+        type: array
+    required:
+    - parameter_sets
+    title: Sec3Figure
+    type: object
+  Solver:
+    additionalProperties: false
+    description: The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7.
+    properties:
+      rotations:
+        default: free
+        description: boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)
+        enum:
+        - free
+        - locked
+        title: Rotations
+      steps:
+        default: 200
+        description: load steps
+        maximum: 100000
+        minimum: 1
+        title: Steps
+        type: integer
+      dmax_over_delta_b:
+        default: 1.6
+        description: final push / the closed-form breakage displacement
+        exclusiveMinimum: 1
+        maximum: 10
+        title: Dmax Over Delta B
+        type: number
+    title: Solver
+    type: object
+  Study:
+    additionalProperties: false
+    description: A parameter study (results/studies/<name>/); `vary` is checked in grainbreak.config.validate.
+    properties:
+      base:
+        description: a parameter set of parameter_sets
+        title: Base
+        type: string
+      vary:
+        description: 'one or two parameters: a list, {lin: [a, b, n]} or {log: [a, b, n]} (optionally with extra:
+          [values])'
+        maxProperties: 2
+        minProperties: 1
+        title: Vary
+        type: object
+      route:
+        default: closed
+        description: closed form, exact event-driven path, or incremental solver
+        enum:
+        - closed
+        - events
+        - incremental
+        title: Route
+      plot:
+        anyOf:
+        - description: 'the figure (default: lines for one varied parameter, map for two)'
+          enum:
+          - lines
+          - map
+          - force_displacement
+          - stress_strain
+        - type: 'null'
+        default: null
+        title: Plot
+      chunks:
+        default: 1
+        description: jobs the study is split into
+        minimum: 1
+        title: Chunks
+        type: integer
+      dmax_over_delta_b:
+        default: 1.5
+        description: final push / Delta_b (routes events, incremental)
+        exclusiveMinimum: 1
+        title: Dmax Over Delta B
+        type: number
+      steps:
+        default: 200
+        description: load steps (route incremental)
+        minimum: 1
+        title: Steps
+        type: integer
+    required:
+    - base
+    - vary
+    title: Study
+    type: object
 additionalProperties: false
-required: [paper_constants, choices, parameter_sets]
-definitions:
-  positive: {type: number, exclusiveMinimum: 0}
-  nonnegative: {type: number, minimum: 0}
+description: grainbreak configuration (config/config.yaml).
 properties:
   paper_constants:
-    type: object
-    additionalProperties: false
-    required: [R, C_N, C_S, M_C, mu_s]
-    properties:
-      R: {$ref: "#/definitions/positive", description: "disc radius, m"}
-      C_N: {$ref: "#/definitions/positive", description: "tensile strength, N"}
-      C_S: {$ref: "#/definitions/positive", description: "brittle shear strength, N"}
-      M_C: {$ref: "#/definitions/positive", description: "moment strength, N*m"}
-      mu_s: {$ref: "#/definitions/nonnegative", description: "sliding friction"}
+    $ref: '#/$defs/PaperConstants'
   choices:
-    type: object
-    additionalProperties: false
-    required: [mu_m, kL_over_k2s, muL_sigmaL, theta_b_energy, broken_contact_tension]
-    properties:
-      mu_m: {$ref: "#/definitions/nonnegative"}
-      kL_over_k2s: {$ref: "#/definitions/positive"}
-      muL_sigmaL: {$ref: "#/definitions/nonnegative"}
-      theta_b_energy: {enum: [paper_38, all_contacts]}
-      broken_contact_tension: {enum: [spring, none]}
+    $ref: '#/$defs/Choices'
   parameter_sets:
-    type: object
+    additionalProperties:
+      $ref: '#/$defs/ParameterSet'
     minProperties: 1
-    additionalProperties:
-      type: object
-      additionalProperties: false
-      required: [k2s]
-      properties:
-        alpha: {$ref: "#/definitions/positive"}
-        beta: {$ref: "#/definitions/positive"}
-        kL_over_k2s: {$ref: "#/definitions/positive"}
-        R: {$ref: "#/definitions/positive"}
-        k1n: {$ref: "#/definitions/positive"}
-        k1s: {$ref: "#/definitions/positive"}
-        k1m: {$ref: "#/definitions/positive"}
-        k2n: {$ref: "#/definitions/positive"}
-        k2s: {$ref: "#/definitions/positive"}
-        k2m: {$ref: "#/definitions/positive"}
-        kL: {$ref: "#/definitions/positive"}
-        mu_s: {$ref: "#/definitions/nonnegative"}
-        mu_m: {$ref: "#/definitions/nonnegative"}
-        muL_sigmaL: {$ref: "#/definitions/nonnegative"}
-        C_N: {$ref: "#/definitions/positive"}
-        C_S: {$ref: "#/definitions/positive"}
-        M_C: {$ref: "#/definitions/positive"}
-  studies:
+    title: Parameter Sets
     type: object
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
-    additionalProperties:
-      type: object
-      required: [base, vary]
-      properties:
-        base: {type: string}
-        vary: {type: object, minProperties: 1, maxProperties: 2}
-        route: {enum: [closed, events, incremental]}
-        plot: {enum: [lines, map, force_displacement, stress_strain]}
-        chunks: {type: integer, minimum: 1}
-        dmax_over_delta_b: {type: number, exclusiveMinimum: 1}
-        steps: {type: integer, minimum: 1}
-  benchmarks:
-    type: object
-    additionalProperties: false
-    properties:
-      stress_test_n: {type: integer, minimum: 1}
-      seed: {type: integer, minimum: 0}
-      throughput_n: {type: integer, minimum: 1}
-  crosscheck:
-    type: object
-    additionalProperties: false
-    properties:
-      parameter_set: {type: string}
-      dmax_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
-      loading_steps: {type: integer, minimum: 1000}
-      checks: {type: integer, minimum: 10}
-      relax_steps: {type: integer, minimum: 0}
-      timestep_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.1}
-      cundall_damping: {type: number, exclusiveMinimum: 0, maximum: 1}
-      density: {type: number, exclusiveMinimum: 0}
-      solver_steps: {type: integer, minimum: 10}
-      rate_check: {type: boolean}
-      scaling_factor: {type: number, minimum: 0}
-  solver:
-    type: object
-    additionalProperties: false
-    properties:
-      rotations: {enum: [free, locked]}
-      steps: {type: integer, minimum: 1, maximum: 100000}
-      dmax_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
-  sec3:
-    type: object
-    additionalProperties: false
-    properties:
-      contacts_per_particle: {type: integer, minimum: 1}
-      cell_area:
-        oneOf:
-          - {const: hexagonal}
-          - {type: number, exclusiveMinimum: 0}
-      stiffness_in_56: {enum: [current, k2]}
-      tangential_from: {enum: ["4-3", "1-3", mean]}
-      eps1_sign: {enum: [literal, expansion_positive]}
   figures:
+    $ref: '#/$defs/Figures'
+  solver:
+    $ref: '#/$defs/Solver'
+  sec3:
+    $ref: '#/$defs/Sec3'
+  crosscheck:
+    $ref: '#/$defs/Crosscheck'
+  benchmarks:
+    $ref: '#/$defs/Benchmarks'
+  studies:
+    additionalProperties:
+      $ref: '#/$defs/Study'
+    title: Studies
     type: object
-    properties:
-      fig6: &sec3fig
-        type: object
-        additionalProperties: false
-        required: [parameter_sets]
-        properties:
-          parameter_sets: {type: array, minItems: 1, items: {type: string}}
-      fig7: *sec3fig
-      fig5:
-        type: object
-        additionalProperties: false
-        required: [parameter_set]
-        properties:
-          parameter_set: {type: string}
-          delta_max_over_delta_b: {type: number, exclusiveMinimum: 1, maximum: 10}
+required:
+- paper_constants
+- choices
+- parameter_sets
+- figures
+title: Config
+type: object

@@ -7,7 +7,7 @@ from grainbreak.core.jobs import start
 
 start(snakemake)  # the rule's log
 
-from grainbreak.generated.cache import derivation_inputs, inputs_key
+from grainbreak.generated.keys import derivation_inputs, inputs_key
 from grainbreak.symbolic import codegen, derivation
 
 der = derivation.derive()

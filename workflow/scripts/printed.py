@@ -9,11 +9,12 @@ start(snakemake)  # the rule's log
 
 import os
 
-from grainbreak.generated.cache import inputs_key, printed_inputs
+from grainbreak.generated.keys import inputs_key, printed_inputs
 from grainbreak.paper import printed
 from grainbreak.symbolic import codegen, derivation
 
 paper_dir = os.path.dirname(os.path.abspath(snakemake.input.symbols))
 der = printed.build(paper_dir=paper_dir)
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
-codegen.generate(snakemake.output.json, snakemake.output.code, key=inputs_key(printed_inputs(paper_dir)))
+key = inputs_key(printed_inputs(paper_dir, printed.USED))
+codegen.generate(snakemake.output.json, snakemake.output.code, key=key)

@@ -14,26 +14,26 @@ from .context import Expected
 from .indices import INDEX_NAMES
 from .numeric import ev, rand_values, rel_diff
 
-__all__ = ["FACTORS", "search_correction"]
+__all__ = ["FACTORS", "search_correction", "tree_paths", "replace_at"]
 
 
 FACTORS = (sp.Integer(2), sp.Rational(1, 2), sp.sqrt(3), 1 / sp.sqrt(3), sp.Integer(3), sp.Rational(1, 3),
            sp.Integer(4), sp.Rational(1, 4), sp.Integer(-1))
 
 
-def _paths(expr, path=()):
+def tree_paths(expr, path=()):
     yield path, expr
     for i, a in enumerate(expr.args):
         if isinstance(expr, (sp.Pow,)) and i == 1:
             continue
-        yield from _paths(a, path + (i,))
+        yield from tree_paths(a, path + (i,))
 
 
-def _replace(expr, path, new):
+def replace_at(expr, path, new):
     if not path:
         return new
     args = list(expr.args)
-    args[path[0]] = _replace(args[path[0]], path[1:], new)
+    args[path[0]] = replace_at(args[path[0]], path[1:], new)
     return expr.func(*args, evaluate=False) if isinstance(expr, (sp.Add, sp.Mul, sp.Pow)) else expr.func(*args)
 
 
@@ -44,43 +44,43 @@ def _describe(node):
 
 def _edits(expr, names_in_expr, indices):
     """Single edits of the printed tree: (cost, description, new expression)."""
-    for path, node in _paths(expr):
+    for path, node in tree_paths(expr):
         if isinstance(node, sp.Add) and len(node.args) > 1:
             args = node.args
             for i, a in enumerate(args):
                 rest = args[:i] + args[i + 1:]
-                yield 1, f"drop the term {_describe(a)} of {_describe(node)}", _replace(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
-                yield 1, f"flip the sign of the term {_describe(a)}", _replace(expr, path, sp.Add(*(args[:i] + (sp.Mul(-1, a, evaluate=False),) + args[i + 1:]), evaluate=False))
+                yield 1, f"drop the term {_describe(a)} of {_describe(node)}", replace_at(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
+                yield 1, f"flip the sign of the term {_describe(a)}", replace_at(expr, path, sp.Add(*(args[:i] + (sp.Mul(-1, a, evaluate=False),) + args[i + 1:]), evaluate=False))
                 for c in FACTORS:
                     if c == -1:
                         continue
-                    yield 1, f"multiply the term {_describe(a)} by {c}", _replace(expr, path, sp.Add(*(args[:i] + (sp.Mul(c, a, evaluate=False),) + args[i + 1:]), evaluate=False))
+                    yield 1, f"multiply the term {_describe(a)} by {c}", replace_at(expr, path, sp.Add(*(args[:i] + (sp.Mul(c, a, evaluate=False),) + args[i + 1:]), evaluate=False))
             if len(args) > 2:
                 for i, j in itertools.combinations(range(len(args)), 2):
                     rest = [a for k, a in enumerate(args) if k not in (i, j)]
-                    yield 1.4, f"drop the terms {_describe(args[i])} and {_describe(args[j])} of {_describe(node)}", _replace(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
+                    yield 1.4, f"drop the terms {_describe(args[i])} and {_describe(args[j])} of {_describe(node)}", replace_at(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
         if isinstance(node, sp.Mul):
             for i, a in enumerate(node.args):
                 if a.is_Number:
                     continue
                 rest = node.args[:i] + node.args[i + 1:]
-                yield 1, f"drop the factor {_describe(a)}", _replace(expr, path, sp.Mul(*rest, evaluate=False) if len(rest) > 1 else rest[0])
+                yield 1, f"drop the factor {_describe(a)}", replace_at(expr, path, sp.Mul(*rest, evaluate=False) if len(rest) > 1 else rest[0])
         if isinstance(node, sp.Pow) and node.args[1].is_Number and node.args[1] not in (-1,):
             b, e = node.args
             for ne in (e * 2, e / 2, -e, sp.Integer(1)):
                 if ne != e:
-                    yield 1, f"change the power {_describe(node)} to exponent {ne}", _replace(expr, path, sp.Pow(b, ne, evaluate=False) if ne != 1 else b)
+                    yield 1, f"change the power {_describe(node)} to exponent {ne}", replace_at(expr, path, sp.Pow(b, ne, evaluate=False) if ne != 1 else b)
         if (node.is_Symbol and not node.is_integer) or isinstance(node, (sp.sin, sp.cos, sp.Function)) and not isinstance(node, sp.Pow):
             if node.is_Symbol or isinstance(node, (sp.sin, sp.cos)):
-                yield 1, f"square {_describe(node)}", _replace(expr, path, sp.Pow(node, 2, evaluate=False))
+                yield 1, f"square {_describe(node)}", replace_at(expr, path, sp.Pow(node, 2, evaluate=False))
         if node.is_Symbol and not node.is_integer:
             for other in names_in_expr:
                 if other != node and other.is_positive == node.is_positive:
-                    yield 1.6, f"replace {node} by {other} (once)", _replace(expr, path, other)
+                    yield 1.6, f"replace {node} by {other} (once)", replace_at(expr, path, other)
         if node.is_Symbol and node.is_integer and node.name in INDEX_NAMES:
             for other in indices:
                 if other != node.name:
-                    yield 1.2, f"replace the index {node} by {other} (once)", _replace(expr, path, sp.Symbol(other, integer=True))
+                    yield 1.2, f"replace the index {node} by {other} (once)", replace_at(expr, path, sp.Symbol(other, integer=True))
     # a whole-index rename (e.g. kappa_j -> kappa_i)
     for a, b in itertools.permutations(indices, 2):
         sa, sb = sp.Symbol(a, integer=True), sp.Symbol(b, integer=True)
@@ -128,7 +128,7 @@ def _monomial_factor(cand_comps, ec, ctx):
 
 def _sqrt_completion(printed_expr, gap):
     """(41)-style: printed = P sqrt(num/den); the missing term of num that closes a gap in printed^2."""
-    roots = [node for _, node in _paths(printed_expr)
+    roots = [node for _, node in tree_paths(printed_expr)
              if isinstance(node, sp.Pow) and node.args[1] == sp.Rational(1, 2) and node.free_symbols]
     if len(roots) != 1:
         return None, None
@@ -143,9 +143,9 @@ def _sqrt_completion(printed_expr, gap):
         if dens else arg
     add_num = sp.factor(extra * den)
     new_arg = sp.Mul(sp.Add(num, add_num, evaluate=False), sp.Pow(den, -1, evaluate=False), evaluate=False)
-    for path, node in _paths(printed_expr):
+    for path, node in tree_paths(printed_expr):
         if node is root or node == root:
-            return add_num, _replace(printed_expr, path, sp.Pow(new_arg, sp.Rational(1, 2), evaluate=False))
+            return add_num, replace_at(printed_expr, path, sp.Pow(new_arg, sp.Rational(1, 2), evaluate=False))
     return add_num, None
 
 

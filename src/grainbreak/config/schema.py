@@ -11,14 +11,17 @@ determines all 14 parameters, a study's range is not reversed, ...) are in grain
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from typing import Annotated, Any, Optional
 
+import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema
 from pydantic_core import PydanticCustomError
 
 from ..core.errors import ConfigError
+from ..core.paths import SCHEMA_FILE
 from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
                              STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
 from ..model.parameters import SHORTCUTS, SPEC, check_value
@@ -278,12 +281,6 @@ def json_schema() -> dict:
 
 
 def main(argv=None):
-    import argparse
-
-    import yaml
-
-    from ..core.paths import SCHEMA_FILE
-
     ap = argparse.ArgumentParser(description="print (or --write) the JSON schema of config/config.yaml")
     ap.add_argument("--write", action="store_true", help=f"write {SCHEMA_FILE}")
     a = ap.parse_args(argv)

@@ -5,5 +5,6 @@ from ..core.lazy import exports
 
 __all__, __getattr__, __dir__ = exports(__name__, {
     "loader": ["load_module"],
+    "keys": ["inputs_key", "derivation_inputs", "printed_inputs"],
     "cache": ["derived_module", "mp_module", "printed_module"],
 })

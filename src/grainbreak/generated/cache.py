@@ -13,47 +13,14 @@ CLI always runs the derivation's own code, never a hand-typed formula, and never
 
 from __future__ import annotations
 
-import hashlib
 import os
 
 from ..core.errors import TranscriptionError
-from ..core.imports import closure, module_file
-from ..core.paths import PAPER_DIR, REPO, cache_dir
+from ..core.paths import PAPER_DIR, cache_dir
+from .keys import derivation_inputs, inputs_key, printed_inputs
 from .loader import key_of, load_module
 
-__all__ = ["inputs_key", "derivation_inputs", "printed_inputs", "derived_module", "mp_module", "printed_module",
-           "DERIVATION_CODE", "PRINTED_CODE"]
-
-#: the modules whose import closure produces each generated module
-DERIVATION_CODE = ("grainbreak.symbolic.derivation", "grainbreak.symbolic.codegen")
-PRINTED_CODE = ("grainbreak.paper.printed", "grainbreak.symbolic.codegen")
-
-
-def inputs_key(paths) -> str:
-    h = hashlib.sha256()
-    for path in paths:
-        h.update(os.path.basename(path).encode())
-        with open(path, "rb") as fh:
-            h.update(fh.read())
-    return h.hexdigest()[:20]
-
-
-def _code(modules) -> list:
-    files = closure([module_file(m) for m in modules])
-    return sorted((os.path.abspath(f) for f in files), key=lambda f: os.path.relpath(f, REPO))
-
-
-def derivation_inputs() -> list:
-    """The source files the derivation artefact and its generated code are made from."""
-    return _code(DERIVATION_CODE)
-
-
-def printed_inputs(paper_dir=PAPER_DIR) -> list:
-    from ..paper.printed import USED
-    from ..paper.transcription import equation_path
-
-    return (_code(PRINTED_CODE) + [os.path.join(paper_dir, "symbols.yaml")]
-            + [equation_path(e, paper_dir) for e in USED])
+__all__ = ["derived_module", "mp_module", "printed_module"]
 
 
 def _get(kind, key, candidates, build):
@@ -104,17 +71,18 @@ def mp_module(results_dir="results"):
 
 def printed_module(paper_dir=None, results_dir="results"):
     """The numpy functions of the paper's printed closed forms (34)-(37), (41), (43)."""
+    from ..paper import printed  # sympy: only where the printed forms are needed
+
     paper_dir = paper_dir or PAPER_DIR
 
     def build(js, tex, py, key):
-        from ..paper import printed
         from ..symbolic import codegen, derivation
 
         derivation.save(printed.build(paper_dir), js, tex)
         codegen.generate(js, py, key=key)
 
     try:
-        key = inputs_key(printed_inputs(paper_dir))
+        key = inputs_key(printed_inputs(paper_dir, printed.USED))
     except FileNotFoundError as exc:
         raise TranscriptionError(f"{os.path.relpath(exc.filename)}: file not found (the printed closed forms "
                                  "read paper/symbols.yaml and the equation files of (34)-(37), (41), (43))") from None

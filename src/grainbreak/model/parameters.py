@@ -60,29 +60,27 @@ def allowed(name: str) -> str:
 def number(value, what: str, allowed_text: str, text_ok: bool = False) -> float:
     """A real number (int or float; not a bool; text only if text_ok, for the command line) that is
     finite and not subnormal."""
+    shown = repr(value)
     if text_ok and isinstance(value, str):
         try:
-            x = float(value)
+            value = float(value)
         except ValueError:
-            raise ConfigError(f"{what} = {value!r} is not a number: must be {allowed_text}") from None
-        if not math.isfinite(x) or (x != 0 and abs(x) < TINY):
-            raise ConfigError(f"{what} = {value!r}: must be {allowed_text}")
-        return x
+            raise ConfigError(f"{what} = {shown} is not a number: must be {allowed_text}") from None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
+        hint = ""
         if isinstance(value, str):
-            hint = ""
             try:
                 float(value)
                 hint = " (YAML reads it as text: write it as a number, e.g. 5.25e+5, not 5.25e5 or \"...\")"
             except ValueError:
                 pass
-            raise ConfigError(f"{what} = {value!r} is not a number{hint}: must be {allowed_text}")
-        raise ConfigError(f"{what} = {value!r}: must be {allowed_text}")
+            raise ConfigError(f"{what} = {shown} is not a number{hint}: must be {allowed_text}")
+        raise ConfigError(f"{what} = {shown}: must be {allowed_text}")
     x = float(value)
     if not math.isfinite(x):
-        raise ConfigError(f"{what} = {value!r}: must be {allowed_text}")
+        raise ConfigError(f"{what} = {shown}: must be {allowed_text}")
     if x != 0 and abs(x) < TINY:
-        raise ConfigError(f"{what} = {value!r} is subnormal (below {TINY:.3g}): must be {allowed_text}")
+        raise ConfigError(f"{what} = {shown} is subnormal (below {TINY:.3g}): must be {allowed_text}")
     return x
 
 

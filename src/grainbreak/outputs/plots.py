@@ -74,8 +74,12 @@ def plot_study(name, study, rows, curves, pdf_path, png_path):
         for ax, (q, label) in zip(axes, (("Delta_b", "Δ_b (m)"), ("F_b", "F_b (N)"), ("F_after", "F after (N)"),
                                           ("rel_drop", "relative drop"))):
             ax.plot(x, [r.get(q) if r.get(q) is not None else np.nan for r in rows], "o-", ms=3)
-            if isinstance(x[0], (int, float)) and min(x) > 0 and max(x) / min(x) > 50:
-                ax.set_xscale("log")
+            if isinstance(x[0], (int, float)) and min(x) >= 0 and max(x) > 0:
+                pos = [v for v in x if v > 0]
+                if min(x) > 0 and max(x) / min(x) > 50:
+                    ax.set_xscale("log")
+                elif min(x) == 0 and max(pos) / min(pos) > 50:  # 0 beside a log range: linear near 0
+                    ax.set_xscale("symlog", linthresh=min(pos))
             ax.set_xlabel(keys[0])
             ax.set_title(label, fontsize=8)
     else:

@@ -16,7 +16,7 @@ from ...solve.incremental import solve
 from ...solve.results import jsonable
 from .engine import CrosscheckError, lammps_coefficients, run_lammps
 
-__all__ = ["SOLVER_OPTIONS", "run_solver", "compare", "compare_once", "crosscheck"]
+__all__ = ["SOLVER_OPTIONS", "run_solver", "compare", "compare_once", "crosscheck", "dmax_for"]
 
 # ----------------------------------------------------------------------------------------------
 # the comparison
@@ -96,7 +96,7 @@ def compare(lmp_run, curve, p):
     return out
 
 
-def _dmax(p, factor):
+def dmax_for(p, factor):
     """factor x the breakage displacement of the exact event path (the same before breakage whatever
     broken_history), searched up to 20 x the force scale max(C_N, C_S) / K."""
     c = run_solver(p, dmax=1e-6 * p["R"], steps=1)[0]
@@ -110,7 +110,7 @@ def _dmax(p, factor):
 
 def compare_once(p, s):
     """One LAMMPS run and one solver run on parameters p, settings s: (lammps run, curve, comparison)."""
-    dmax = _dmax(p, s["dmax_over_delta_b"])
+    dmax = dmax_for(p, s["dmax_over_delta_b"])
     curve, t_solver = run_solver(p, dmax=dmax, steps=s["solver_steps"])
     lmp = run_lammps(p, dmax=dmax, **s)
     return dmax, lmp, curve, t_solver, compare(lmp, curve, p)

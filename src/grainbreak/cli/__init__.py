@@ -1,0 +1,7 @@
+"""The `grainbreak` command line (`grainbreak.cli:main`): breakage, curve, crosscheck."""
+
+from ..core.lazy import exports
+
+__all__, __getattr__, __dir__ = exports(__name__, {
+    "commands": ["main", "build_parser", "QUICK"],
+})
