@@ -24,11 +24,13 @@ def derivation_json(tmp_path_factory):
 @pytest.fixture(scope="session")
 def clean_build(tmp_path_factory):
     """A copy of the repository and `snakemake -j2` run in it from nothing: (path, completed process).
-    Read-only for the tests: copy it (repo_copy.clone_build) before changing anything."""
+    Read-only for the tests: copy it (repo_copy.clone_build) before changing anything.  Every job
+    records what it read and ran (grainbreak.core.jobs, GRAINBREAK_TRACE) into <copy>/.trace/ (outside
+    results/, so the manifest does not see it): the ground truth of the staleness tests."""
     from repo_copy import copy_repo, snakemake
 
     work = copy_repo(tmp_path_factory.mktemp("clean_build"))
-    r = snakemake(work, "-j2")
+    r = snakemake(work, "-j2", env={"GRAINBREAK_TRACE": str(work / ".trace")})
     assert r.returncode == 0, r.output[-5000:]
     return work, r
 

@@ -39,18 +39,21 @@ def clone_build(src: Path, dest: Path) -> Path:
     return dest
 
 
-def env_for(cwd: Path) -> dict:
+def env_for(cwd: Path, extra=None) -> dict:
     """The environment of a process run in the copy: the copy's own src/ first on PYTHONPATH, no
-    GRAINBREAK_CONFIG, and a private cache for the CLI's generated code."""
+    GRAINBREAK_CONFIG or GRAINBREAK_TRACE, and a private cache for the CLI's generated code."""
     env = dict(os.environ)
     env.pop("GRAINBREAK_CONFIG", None)
+    env.pop("GRAINBREAK_TRACE", None)
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "src"), env.get("PYTHONPATH")]))
     env["XDG_CACHE_HOME"] = str(cwd / ".cache")
+    env.update(extra or {})
     return env
 
 
-def snakemake(cwd: Path, *args, timeout=1800):
-    r = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
+def snakemake(cwd: Path, *args, timeout=1800, env=None):
+    """`python -m snakemake ARGS` in the copy; env: extra environment variables (e.g. GRAINBREAK_TRACE)."""
+    r = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd, env),
                        capture_output=True, text=True, timeout=timeout)
     r.output = r.stdout + r.stderr
     return r
