@@ -27,6 +27,7 @@ import pytest
 import yaml
 from repo_copy import clone_build, snakemake, tree_state
 
+from grainbreak.generated import cache as generated_cache
 from grainbreak.paper import transcription
 from grainbreak.cli import main
 
@@ -111,6 +112,10 @@ case("config-solver-steps-zero", "config", cfg_set("solver.steps", 0), [F, "solv
 case("config-sec3-cell-area", "config", cfg_set("sec3.cell_area", -1.0), [F, "sec3.cell_area", "> 0"])
 case("config-sec3-unknown", "config", cfg_set("sec3.foo", 1), [F, "sec3.foo", "allowed:"])
 case("config-benchmarks-n-zero", "config", cfg_set("benchmarks.stress_test_n", 0), [F, "stress_test_n = 0", ">= 1"])
+case("config-string-number", "config", cfg_set("paper_constants.C_N", "1e5"),
+     [F, "C_N = '1e5'", "not a number", "YAML reads it as text"])
+case("config-subnormal", "config", cfg_set("paper_constants.C_S", 1e-320), [F, "C_S", "subnormal", "> 0"])
+case("config-kL-negative", "config", cfg_set("choices.kL_over_k2s", -1.0), [F, "kL_over_k2s", ">= 0"])
 case("config-hostile-string", "config", cfg_set("paper_constants.R", hostile), [F, "paper_constants", "R = ", "not a number"])
 # the file itself
 case("config-not-yaml", "text", lambda work: "paper_constants: [1\n", [F, "not valid YAML"])
@@ -146,6 +151,11 @@ case("study-route-bogus", "config", study({"base": "fig5", "vary": {"alpha": [2.
      [F, S, "closed, events, incremental"])
 case("study-chunks-zero", "config", study({"base": "fig5", "vary": {"alpha": [2.0]}, "chunks": 0}),
      [F, S, "chunks = 0", ">= 1"])
+case("study-base-list", "config", study({"base": ["fig5"], "vary": {"alpha": [2.0]}}),
+     [F, "studies.my_study.base", "must be a name"])
+case("study-base-mapping", "config", study({"base": {"set": "fig5"}, "vary": {"alpha": [2.0]}}),
+     [F, "studies.my_study.base", "must be a name"])
+case("study-overflow", "config", study({"base": "fig5", "vary": {"alpha": [1e308]}}), [F, S, "overflow"])
 case("study-bad-name", "config", lambda cfg, work: cfg["studies"].update({"9lives": cfg["studies"]["mu_m_duplicate"]}),
      [F, "studies.9lives", "letters, digits and _"])
 case("study-duplicate-name", "text",
@@ -283,6 +293,7 @@ def test_bad_input_is_refused_cleanly(work, kind, change, needles, cli, capsys, 
     monkeypatch.delenv("GRAINBREAK_CONFIG", raising=False)
     monkeypatch.setenv("XDG_CACHE_HOME", str(work / ".cache"))
     monkeypatch.setattr(transcription, "PAPER_DIR", str(work / "paper"))
+    monkeypatch.setattr(generated_cache, "PAPER_DIR", str(work / "paper"))  # what the CLI reads
     before = tree_state(work / "results")
     saved = {p: p.read_bytes() for p in [work / CONFIG, *sorted((work / "paper").rglob("*.yaml"))]}
     try:

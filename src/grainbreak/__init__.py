@@ -4,7 +4,7 @@ The package map (the one map; README and docs/glossary.md point here).  Layers, 
 module imports only from its own layer's package and from the layers below (the import-linter
 contract in pyproject.toml, run by tests/test_architecture.py):
 
-    cli        the `grainbreak` command line: breakage, curve, crosscheck
+    cli        commands (the `grainbreak` command line: breakage, curve, crosscheck)
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
@@ -14,7 +14,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
                (engine, compare: the LAMMPS cross-check)
-    generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
+    generated  loader (a job's generated module), keys (what produced it), cache (derived, mpmath,
+               printed modules)
     paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)
     solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one
                contact-mode classification), assembly, newton, incremental, event_model, events,

@@ -9,6 +9,7 @@ turns a validation error into the one-line message.
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from pydantic import BaseModel, ValidationError
@@ -99,6 +100,12 @@ def _check_study(name, st, cfg, where):
                     check_value(k, v)
             except ConfigError as exc:
                 raise ConfigError(f"{w}.vary.{k}: {exc}") from None
+    numeric = {k: values(spec, k) for k, spec in vary.items() if k not in CHOICES}
+    for corner in itertools.product(*[(min(v), max(v)) for v in numeric.values()]):
+        try:  # the extremes of the sweep resolve (e.g. a huge alpha x beta x k2s would overflow)
+            resolve(cfg, st["base"], dict(zip(numeric, corner)), where=f"{w}.vary at {dict(zip(numeric, corner))}")
+        except ConfigError as exc:
+            raise ConfigError(str(exc).replace("--set: ", "")) from None
     plot = st.get("plot") or ("lines" if len(vary) == 1 else "map")
     st["plot"] = plot
     if plot == "map" and len(vary) != 2:

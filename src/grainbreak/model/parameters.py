@@ -71,7 +71,7 @@ def number(value, what: str, allowed_text: str, text_ok: bool = False) -> float:
         if isinstance(value, str):
             try:
                 float(value)
-                hint = " (YAML reads it as text: write it as a number, e.g. 5.25e+5, not 5.25e5 or \"...\")"
+                hint = " (YAML reads it as text: write it as a number, e.g. 1.5e+5, not 1.5e5 or \"...\")"
             except ValueError:
                 pass
             raise ConfigError(f"{what} = {shown} is not a number{hint}: must be {allowed_text}")
@@ -143,6 +143,10 @@ def resolve(config: dict, set_name: str | None = None, overrides: dict | None = 
         raise ConfigError(f"{where}: parameter set {set_name!r} needs k2s ({allowed('k2s')})")
     p.update(sec4_rules(given["k2s"], given.get("alpha"), given.get("beta"), kL_ratio, given))
     p.update({k: given[k] for k in MODEL_PARAMETERS if k in given})  # an explicit symbol wins
+    over = [k for k in MODEL_PARAMETERS if k in p and math.isinf(p[k])]
+    if over:
+        raise ConfigError(f"{where}: parameter set {set_name!r}: {', '.join(over)} overflow(s) to inf by the rules of "
+                          "Sec. 4 (alpha, beta, k2s too large together)")
     missing = [k for k in MODEL_PARAMETERS if k not in p or not math.isfinite(p[k])]
     if missing:
         raise ConfigError(f"{where}: parameter set {set_name!r} does not determine {', '.join(missing)} "

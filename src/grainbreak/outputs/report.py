@@ -7,10 +7,17 @@ the Fig. 5 headline numbers, the two routes through breakage, the accuracy of th
 from __future__ import annotations
 
 from ..audit.entry import ERRATA, STATUSES
+from ..model.parameters import ratios
 from .manifest import TIMING_FILES
 
-__all__ = ["ERRATA", "STATUSES", "TIMING_FILES", "TIMING_NOTE", "build", "routes", "accuracy_view", "num",
+__all__ = ["ERRATA", "STATUSES", "TIMING_FILES", "TIMING_NOTE", "build", "routes", "accuracy_view", "num", "sci",
            "impact_text", "bench_rows", "verdict_text", "md_escape"]
+
+
+def sci(x) -> str:
+    """A number as the paper prints it: 1.5e5 (no plus sign, no leading zeros in the exponent)."""
+    m, _, e = f"{x:.3g}".partition("e")
+    return m + (f"e{int(e)}" if e else "")
 
 
 def num(x, fmt="{:.4g}"):
@@ -56,6 +63,7 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
                     "errata": len(errata), "figure_changing": figure_changing,
                     "claims": {c["id"]: c["verdict"] for c in claims}},
         "fig5": headline,
+        "fig5_set": {**ratios(fig5["parameters"]), "k2s": fig5["parameters"]["k2s"]},
         "choices": fig5["choices"],
         "entries": entries,
         "claims": claims,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from .report import (ERRATA, STATUSES, TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, md_escape,
-                     num, verdict_text)
+                     num, sci, verdict_text)
 
 __all__ = ["to_markdown"]
 
@@ -45,7 +45,8 @@ def to_markdown(rep: dict) -> str:
     else:
         L.append("- none")
     f5 = rep["fig5"]
-    L += ["", "### Fig. 5 (α = 3, β = 2, k2s = 5.25e5 N/m)", "",
+    fs = rep["fig5_set"]
+    L += ["", f"### Fig. 5 (α = {fs['alpha']:g}, β = {fs['beta']:g}, k2s = {sci(fs['k2s'])} N/m)", "",
           "| quantity | derived | printed formulas | printed vs derived |", "|---|---|---|---|"]
     for q in ("K1e", "K2e", "Delta_b", "F_b", "F_after", "theta_b"):
         r = f5[q]

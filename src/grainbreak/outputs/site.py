@@ -36,7 +36,7 @@ def site_html(results_dir, figures, studies, notebook=None, errata_json=None, wo
         H.append("<h2>Errata summary</h2><p>" + ", ".join(f"{k}: {v}" for k, v in e["summary"]["counts"].items())
                  + "</p>")
     caps = {
-        "fig5": "Fig. 5: force-displacement of the assembly, derived vs printed closed forms (α = 3, β = 2).",
+        "fig5": "Fig. 5: force-displacement of the assembly, derived vs printed closed forms (the Fig. 5 set).",
         "fig6": "Fig. 6: −σ_d and −ε_v against −ε₂, α varied; closed form derived/printed, solver, average stress.",
         "fig7": "Fig. 7: the same, β varied.",
     }

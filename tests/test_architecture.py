@@ -1,0 +1,208 @@
+"""The package's structure (issue #12): layers as an import-linter contract that can go red, no import
+cycles, no private name used outside its module, no module over 400 lines, one exception base, one
+module map, the config declared once, code inputs and config params derived, not typed."""
+
+from __future__ import annotations
+
+import ast
+import importlib
+import inspect
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parent.parent
+SRC = REPO / "src" / "grainbreak"
+sys.path.insert(0, str(REPO / "tools"))
+import package_metrics  # noqa: E402
+
+
+def lint_imports(cwd: Path, src: Path):
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    exe = Path(sys.executable).with_name("lint-imports")
+    return subprocess.run([str(exe), "--no-cache"], cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
+
+
+def test_import_contracts_are_kept():
+    r = lint_imports(REPO, REPO / "src")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "0 broken" in r.stdout and "KEPT" in r.stdout
+
+
+@pytest.mark.parametrize("module, line", [
+    ("model/geometry.py", "from ..solve import closedform  # an upward import"),
+    ("solve/criteria.py", "import sympy  # the numbers' layer must not need sympy"),
+    ("paper/units.py", "from ..solve import criteria  # paper and solve are independent"),
+])
+def test_the_contract_goes_red_on_a_forbidden_import(tmp_path, module, line):
+    """The contract is not a formality: a copy of the package with one forbidden import fails it."""
+    shutil.copytree(REPO / "src", tmp_path / "src")
+    shutil.copy(REPO / "pyproject.toml", tmp_path / "pyproject.toml")
+    path = tmp_path / "src" / "grainbreak" / module
+    text = path.read_text()
+    anchor = "from __future__ import annotations\n"
+    assert anchor in text
+    path.write_text(text.replace(anchor, anchor + "\n" + line + "\n", 1))
+    r = lint_imports(tmp_path, tmp_path / "src")
+    assert r.returncode != 0 and "BROKEN" in r.stdout, r.stdout
+
+
+def test_no_cycles_no_private_cross_imports_no_module_over_400_lines():
+    m = package_metrics.metrics(SRC)
+    assert m["import_cycles"] == 0, m["cycles"]
+    assert m["private_cross_imports"] == 0, m["private_uses"]
+    assert m["modules_over_400_lines"] == [], m["modules_over_400_lines"]
+
+
+def test_the_metrics_see_a_cycle_and_a_private_use(tmp_path):
+    """The counter itself can fail: plant a cycle and a private cross-import in a copy."""
+    shutil.copytree(SRC, tmp_path / "grainbreak")
+    geo = tmp_path / "grainbreak" / "model" / "geometry.py"
+    geo.write_text(geo.read_text() + "\n\ndef _late():\n    from .parameters import _ALL  # noqa\n")
+    par = tmp_path / "grainbreak" / "model" / "parameters.py"
+    par.write_text(par.read_text() + "\nfrom . import geometry  # noqa\n")
+    cho = tmp_path / "grainbreak" / "model" / "choices.py"
+    cho.write_text(cho.read_text() + "\nfrom .geometry import CONTACTS  # noqa\n")
+    geo.write_text(geo.read_text() + "\nfrom .choices import CHOICES  # noqa\n")
+    m = package_metrics.metrics(tmp_path / "grainbreak")
+    assert m["import_cycles"] >= 1 and m["private_cross_imports"] >= 1
+
+
+# --- every fact once -------------------------------------------------------------------------------
+
+PAPER_NUMBERS = [r"5\.25e\+?0?4", r"52500\b", r"5\.25e\+?0?5", r"525000\b", r"0\.7756", r"\b3\.58\b",
+                 r"1\.14e-0?3", r"0\.00114\b", r"0\.00585", r"5\.85e-0?3"]
+SET_NAMES = ["fig6_alpha1.5", "fig6_alpha3", "fig7_beta0.6", "fig7_beta2"]
+
+
+def _sources():
+    return sorted(p for p in SRC.rglob("*.py"))
+
+
+def test_the_papers_numbers_and_sets_are_not_typed_in_src():
+    """They live in config/config.yaml (and paper/parameters.yaml) only; src/ holds no generated code."""
+    hits = []
+    for path in _sources():
+        text = path.read_text()
+        for pat in PAPER_NUMBERS:
+            hits += [f"{path.relative_to(REPO)}: {m.group(0)}" for m in re.finditer(pat, text)]
+        hits += [f"{path.relative_to(REPO)}: {n}" for n in SET_NAMES if n in text]
+    assert hits == []
+
+
+def test_the_grep_would_find_a_typed_number(tmp_path):
+    planted = "C_S = 0.7756\n"
+    assert any(re.search(p, planted) for p in PAPER_NUMBERS)
+
+
+def test_config_schema_file_is_generated_from_the_typed_models():
+    from grainbreak.config.schema import json_schema
+    from grainbreak.core.paths import SCHEMA_FILE
+
+    on_disk = yaml.safe_load(open(SCHEMA_FILE))
+    assert on_disk == yaml.safe_load(yaml.safe_dump(json_schema(), sort_keys=False)), \
+        "workflow/schemas/config.schema.yaml is stale: python -m grainbreak.config.schema --write"
+
+
+def test_the_config_passes_its_json_schema_too():
+    """The generated JSON schema and the typed models agree on the real config."""
+    import jsonschema
+
+    from grainbreak.core.paths import CONFIG_FILE, SCHEMA_FILE
+
+    jsonschema.validate(yaml.safe_load(open(CONFIG_FILE)), yaml.safe_load(open(SCHEMA_FILE)))
+
+
+def test_one_exception_base():
+    from grainbreak.core.errors import GrainbreakError
+
+    found = []
+    for path in _sources():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ClassDef) and any(
+                    getattr(b, "id", getattr(b, "attr", "")).endswith(("Error", "Exception", "Unavailable"))
+                    for b in node.bases):
+                mod = ".".join(path.relative_to(REPO / "src").with_suffix("").parts)
+                found.append(getattr(importlib.import_module(mod), node.name))
+    assert found and all(issubclass(c, GrainbreakError) for c in found), [c for c in found
+                                                                          if not issubclass(c, GrainbreakError)]
+
+
+def test_one_module_map():
+    """src/grainbreak/__init__.py names every subpackage and module; README and the glossary point to it."""
+    import grainbreak
+
+    doc = grainbreak.__doc__
+    for pkg in sorted(p for p in SRC.iterdir() if (p / "__init__.py").exists()):
+        assert re.search(rf"^\s+{pkg.name}\s", doc, re.M), pkg.name
+        for mod in pkg.rglob("*.py"):
+            if mod.name in ("__init__.py", "__main__.py"):
+                continue
+            assert re.search(rf"\b{mod.stem}\b", doc), f"{pkg.name}.{mod.stem} missing from the map"
+    for doc_file in ("README.md", "docs/glossary.md"):
+        assert "src/grainbreak/__init__.py" in (REPO / doc_file).read_text(), doc_file
+
+
+def test_every_public_api_resolves():
+    """Each subpackage's __all__ (lazy re-exports) names objects that exist; every module has __all__."""
+    for init in sorted(SRC.rglob("__init__.py")):
+        name = ".".join(init.parent.relative_to(REPO / "src").parts)
+        pkg = importlib.import_module(name)
+        for attr in getattr(pkg, "__all__", []):
+            assert getattr(pkg, attr) is not None, (name, attr)
+    for path in _sources():
+        if path.name in ("__init__.py", "__main__.py"):
+            continue
+        tree = ast.parse(path.read_text())
+        assert any(isinstance(n, ast.Assign) and any(getattr(t, "id", "") == "__all__" for t in n.targets)
+                   for n in tree.body), path
+
+
+# --- dependencies derived ---------------------------------------------------------------------------
+
+def test_no_rule_lists_source_files_by_hand():
+    for smk in (REPO / "workflow" / "rules").glob("*.smk"):
+        text = smk.read_text()
+        assert "src/grainbreak" not in text and "{SRC}" not in text, smk.name
+
+
+def test_scripts_read_the_config_only_through_their_params():
+    for script in (REPO / "workflow" / "scripts").glob("*.py"):
+        if script.name == "bench_pipeline.py":  # not a rule's script
+            continue
+        text = script.read_text()
+        assert "snakemake.config" not in text, script.name
+        assert "start(snakemake)" in text, script.name
+
+
+def test_code_inputs_follow_every_import():
+    """The helper follows module-level, function-level and lazy package imports."""
+    from grainbreak.core.imports import imports_of
+
+    mods = imports_of(str(REPO / "workflow" / "scripts" / "fig5_data.py"))
+    assert "grainbreak.outputs.figdata" in mods and "grainbreak.solve.closedform" in mods
+    assert "grainbreak.solve.criteria" in mods  # indirect
+    assert "grainbreak" in mods and "grainbreak.solve" in mods  # the package __init__s Python runs
+    assert "grainbreak.symbolic.derivation" not in mods  # and nothing it does not import
+
+
+def test_public_objects_are_documented():
+    missing = []
+    for path in _sources():
+        if path.name == "__main__.py":
+            continue
+        name = ".".join(path.relative_to(REPO / "src").with_suffix("").parts).removesuffix(".__init__")
+        mod = importlib.import_module(name)
+        if not (mod.__doc__ or "").strip():
+            missing.append(name)
+        for attr in getattr(mod, "__all__", []):
+            obj = getattr(mod, attr)
+            if (inspect.isfunction(obj) or inspect.isclass(obj)) and obj.__module__ == name and not obj.__doc__:
+                missing.append(f"{name}.{attr}")
+    assert len(missing) <= 64, missing  # a ratchet (64 at the restructure): lower it as docstrings are written
