@@ -11,7 +11,7 @@ from ..model.parameters import ratios
 from .manifest import TIMING_FILES
 
 __all__ = ["ERRATA", "STATUSES", "TIMING_FILES", "TIMING_NOTE", "build", "routes", "accuracy_view", "num", "sci",
-           "impact_text", "bench_rows", "verdict_text", "md_escape"]
+           "impact_text", "bench_rows", "bench_parts", "verdict_text", "md_escape"]
 
 
 def sci(x) -> str:
@@ -127,6 +127,15 @@ def accuracy_view(bench: dict) -> dict:
     if out:
         out["timings"] = ["results/" + f for f in TIMING_FILES]
     return out
+
+
+def bench_parts(bench):
+    """The benchmarks without timings, as rows: (rows, stress rows, work precision, stress test), or None."""
+    b = accuracy_view(bench)
+    if not b:
+        return None
+    rows, srows = bench_rows(b)
+    return rows, srows, b.get("work_precision") or {}, b.get("stress_test") or {}
 
 
 def bench_rows(b):

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import html
 
-from .report import TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, num, verdict_text
+from .report import TIMING_FILES, TIMING_NOTE, bench_parts, impact_text, num, verdict_text
 
 __all__ = ["to_html", "mathml", "CSS"]
 
@@ -35,11 +35,10 @@ vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;wor
 
 
 def bench_html(b):
-    b = accuracy_view(b)
-    if not b:
+    parts = bench_parts(b)
+    if parts is None:
         return []
-    rows, srows = bench_rows(b)
-    wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
+    rows, srows, wp, st = parts
     H = ["<h2>Accuracy against the 50-digit reference</h2><p>" + html.escape(TIMING_NOTE)
          + ", ".join(f"<a href='../{f}'>{f}</a>" for f in TIMING_FILES) + ".</p>"]
     H.append("<table><tr><th>solver</th><th>setting</th><th>max rel. error</th></tr>")

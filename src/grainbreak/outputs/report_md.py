@@ -4,18 +4,17 @@ from __future__ import annotations
 
 import json
 
-from .report import (ERRATA, STATUSES, TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, md_escape,
+from .report import (ERRATA, STATUSES, TIMING_FILES, TIMING_NOTE, bench_parts, impact_text, md_escape,
                      num, sci, verdict_text)
 
 __all__ = ["to_markdown"]
 
 
 def bench_md(b):
-    b = accuracy_view(b)
-    if not b:
+    parts = bench_parts(b)
+    if parts is None:
         return []
-    rows, srows = bench_rows(b)
-    wp, st = b.get("work_precision") or {}, b.get("stress_test") or {}
+    rows, srows, wp, st = parts
     L = ["", "## Accuracy against the 50-digit reference", "",
          TIMING_NOTE + ", ".join(f"[{f}](../{f})" for f in TIMING_FILES) + ".", "",
          "| solver | setting | max rel. error |", "|---|---|---|"]
