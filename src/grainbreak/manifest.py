@@ -28,6 +28,11 @@ NOT_REPRODUCIBLE = {
 }
 
 
+#: results/ subfolders that are not artefacts of the build and never enter the manifest: made after it,
+#: on request (tests/browser.py, tests/test_browser.py: screenshots of the pages in headless Chromium).
+NOT_ARTEFACTS = ("screenshots",)
+
+
 def exception_reason(rel: str):
     for pattern, why in NOT_REPRODUCIBLE.items():
         if fnmatch.fnmatchcase(rel, pattern):
@@ -44,9 +49,12 @@ def sha256(path: str) -> str:
 
 
 def tree(results_dir: str) -> dict:
-    """results/-relative path (with /) -> sha256, for every file under results_dir but the manifest."""
+    """results/-relative path (with /) -> sha256, for every file under results_dir but the manifest and
+    the NOT_ARTEFACTS folders."""
     out = {}
     for root, dirs, files in os.walk(results_dir):
+        if root == results_dir:  # os.walk yields the top folder first, as given
+            dirs[:] = [d for d in dirs if d not in NOT_ARTEFACTS]
         dirs.sort()
         for name in files:
             path = os.path.join(root, name)

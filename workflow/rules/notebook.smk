@@ -7,6 +7,7 @@ rule notebook:
         figures=expand("results/figures/{f}.png", f=["fig5", "fig6", "fig7"]),
         work_precision="results/benchmarks/work_precision.json",
         work_precision_png="results/benchmarks/work_precision.png",
+        code=f"{SRC}/offline.py",
     output:
         ipynb="results/notebook/notebook.ipynb",
         html="results/notebook/notebook.html",

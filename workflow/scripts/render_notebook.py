@@ -1,5 +1,6 @@
 """Rule notebook: execute paper/notebook.py (jupytext percent format) against the pipeline's
-artefacts and write the executed notebook and a self-contained HTML rendering of it."""
+artefacts and write the executed notebook and a self-contained HTML rendering of it (math as MathML,
+no network: grainbreak.offline)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -10,7 +11,8 @@ import os
 import jupytext
 import nbformat
 from nbclient import NotebookClient
-from nbconvert import HTMLExporter
+
+from grainbreak import offline
 
 root = os.path.abspath(snakemake.scriptdir + "/../..")
 # the results folder is the one the artefacts live in (results/errata/errata.json -> results)
@@ -39,8 +41,9 @@ nb.metadata.get("language_info", {}).pop("version", None)
 with open(snakemake.output.ipynb, "w") as fh:
     nbformat.write(nb, fh)
 
-exporter = HTMLExporter(template_name="lab", embed_images=True, exclude_input_prompt=True,
-                        exclude_output_prompt=True)
-body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": "grainbreak notebook"}})
+# Self-contained HTML (issue #13): nbconvert's lab template without its CDN scripts (require.js, MathJax,
+# mermaid), the math of the markdown as MathML rendered here; it fails if anything would still be fetched.
+body = offline.notebook_html(nb, name="grainbreak notebook", embed_images=True, exclude_input_prompt=True,
+                             exclude_output_prompt=True)
 with open(snakemake.output.html, "w") as fh:
     fh.write(body)
