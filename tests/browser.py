@@ -54,6 +54,9 @@ def missing() -> str | None:
     except ImportError as exc:
         return f"Playwright is not importable ({exc}); pip install -r environment.lock"
     if chromium_path() is None:
+        env = os.environ.get("GRAINBREAK_CHROMIUM")
+        if env:
+            return f"$GRAINBREAK_CHROMIUM={env} is not an executable"
         return ("Chromium not found (no `chromium` on PATH, no /usr/bin/chromium, $GRAINBREAK_CHROMIUM unset); "
                 "Debian: apt-get install chromium")
     return None
