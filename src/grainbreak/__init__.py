@@ -8,8 +8,9 @@ contract in pyproject.toml, run by tests/test_architecture.py):
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
-               report_html (the errata report), site (results/report.html), studies (parameter
-               studies), manifest (reproducible bytes, the one list of timing files)
+               report_html (the errata report), site (results/report.html), offline (MathML at build
+               time, the scan for external loads), studies (parameter studies), manifest
+               (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, context, indices, numeric (the
                equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
