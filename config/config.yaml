@@ -82,13 +82,15 @@ crosscheck:
   scaling_factor: 10.0 # repeat with every stiffness x 10: a geometric difference shrinks 10 x
 
 # Benchmarks (results/benchmarks/): the stress test's size in the default build (a larger run:
-# raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample.  The sets they
-# use default to the figures' (work_precision_set: Fig. 5's; fixed_step_order_set, a set with kinks
-# between the solver's nodes: Fig. 7's first; stress_test_sets: both).
+# raise stress_test_n, e.g. 100000, about 40 s on 2 cores), the throughput sample, and the sets
+# they use (if not given: the Fig. 5 set, and Fig. 7's first).
 benchmarks:
   stress_test_n: 2000
   seed: 0
   throughput_n: 1000000
+  work_precision_set: fig5 # rotations locked; nothing slides or opens but the broken 3-2 bond
+  fixed_step_order_set: fig7_beta0.6 # the base contacts slide: kinks between the solver's nodes
+  stress_test_sets: [fig5, fig7_beta0.6] # exact sets among the stress test's edge cases
 
 # Parameter studies (results/studies/<name>/): see README "Adding a study". Each varies one or two
 # parameters (a list, or {lin: [a, b, n]} / {log: [a, b, n]}) around a parameter set.

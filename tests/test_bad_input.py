@@ -239,8 +239,8 @@ case("config-crosscheck-unknown-key", "config", cfg_set("crosscheck.speed", 9),
 case("cli-crosscheck-setting-unknown", "cli", ["crosscheck", "--setting", "speed=9"],
      ["crosscheck.speed", "unknown key", "allowed:"])
 case("cli-crosscheck-setting-nan", "cli", ["crosscheck", "--setting", "timestep_fraction=nan"],
-     ["crosscheck.timestep_fraction = nan", "(0.0, 0.1]"])
-case("cli-crosscheck-set-negative-kL", "cli", ["crosscheck", "--set", "kL=-5"], ["--set", "kL = '-5'", "> 0"])
+     ["crosscheck.timestep_fraction = nan", "(0, 0.1]"])
+case("cli-crosscheck-set-negative-kL", "cli", ["crosscheck", "--set", "kL=-5"], ["--set", "kL = '-5'", ">= 0"])
 case("cli-crosscheck-parameter-set-unknown", "cli", ["crosscheck", "--parameter-set", "fig9"],
      ["crosscheck.parameter_set = 'fig9'", "parameter_sets"])
 case("cli-crosscheck-out-dir-missing", "cli", ["crosscheck", "--quick", "--out", "/nonexistent/dir/x.json"],

@@ -16,6 +16,7 @@ from __future__ import annotations
 import base64
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -90,7 +91,7 @@ def test_two_clean_builds_are_byte_identical(clean_build, second_build):
 
 #: where to kill: the start of a job of this rule (None: a time after the start), then a delay.
 KILL_POINTS = [
-    (None, 2.0),               # while the DAG is built / the first job starts
+    (None, 0.3),               # just after the first job started
     ("derive", 2.0),           # inside the sympy derivation (the first, longest job)
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # a job with a process pool of its own
@@ -104,6 +105,7 @@ class Run:
 
     def __init__(self, cwd: Path, *args):
         self.lines: list[str] = []
+        self.cwd = cwd
         self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      start_new_session=True)
@@ -120,7 +122,13 @@ class Run:
 
     def kill_at(self, rule, delay, timeout=120.0) -> bool:
         """SIGKILL the process group `delay` s after a job of `rule` started (or after the start).
-        False if the build ended first."""
+        False if the build ended first.  rule None: `delay` s after the first job started (a fixed time
+        after the start would depend on the machine's load: killed before the build takes its lock,
+        nothing is left to refuse)."""
+        while rule is None and not any(re.match(r"\s*(?:local)?rule \w+:", line) for line in list(self.lines)):
+            if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
+                return False
+            time.sleep(0.02)
         while rule is not None and not self.started(rule):
             if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
                 return False
@@ -208,8 +216,8 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
 # --- a changed parameter ------------------------------------------------------------------------
 
 MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_impact", "work_precision", "study_chunk",
-              "study_merge"}
-NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "mp_reference", "stress_test"}
+              "study_merge", "stress_test"}  # the stress test reads the paper's constants for its sample
+NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "mp_reference"}
 
 
 def planned_jobs(output: str) -> set[str]:
@@ -221,12 +229,13 @@ def planned_jobs(output: str) -> set[str]:
 @pytest.mark.parametrize("edit, runs, stays", [
     (("paper_constants:", "mu_s: 0.7", "mu_s: 0.6"), MODEL_JOBS, NOT_MODEL_JOBS),
     (("choices:", "mu_m: 0.02", "mu_m: 0.55"), MODEL_JOBS, NOT_MODEL_JOBS),
-    (("benchmarks:", "seed: 0", "seed: 1"), {"stress_test", "work_precision"},
-     {"derive", "fig5_data", "sec3_data", "check_claims", "check_equations", "study_merge"}),
+    (("benchmarks:", "seed: 0", "seed: 1"), {"stress_test"},
+     {"derive", "fig5_data", "sec3_data", "check_claims", "check_equations", "study_merge", "work_precision"}),
 ], ids=["paper-constant", "choice", "benchmark-seed"])
 def test_a_changed_parameter_reruns_the_jobs_that_read_it(clean_build, tmp_path, edit, runs, stays):
-    """Scripts read snakemake.config; each rule names the sections it reads as a `params:` entry
-    (config_part in workflow/rules/common.smk), so that an edit re-runs exactly those jobs."""
+    """Each rule passes its script exactly the config it reads as a `params:` entry (job_config in
+    workflow/rules/common.smk), so that an edit re-runs exactly those jobs (all of them, every section:
+    tests/test_staleness.py)."""
     from repo_copy import clone_build
 
     work = clone_build(clean_build[0], tmp_path / "repo")

@@ -63,13 +63,47 @@ def dry_run(work):
     return jobs
 
 
-def split(jobs, cause):
-    """(jobs re-run for `cause`, jobs re-run only because their inputs are rebuilt upstream)."""
+UPSTREAM = "Input files updated by another job"
+
+
+def compare(jobs, cause, expected):
+    """Mismatches between a dry run and the expected jobs: every expected job re-runs; a job re-runs for
+    `cause` only if expected; every other job only because its inputs are rebuilt upstream.  (Snakemake
+    names a job's params or code change only when nothing upstream triggers it already.)"""
     direct = {j for j, reasons in jobs.items() if any(r.startswith(cause) for r in reasons)}
-    downstream = {j for j, reasons in jobs.items() if j not in direct}
-    bad = {j: jobs[j] for j in downstream if any(not r.startswith("Input files updated by another job")
-                                                for r in jobs[j])}
-    return direct, bad
+    out = {}
+    if expected - set(jobs):
+        out["not_rerun"] = sorted(expected - set(jobs))
+    if direct - expected:
+        out["rerun_but_not_traced"] = sorted(direct - expected)
+    other = {j: r for j, r in jobs.items() if j not in direct and any(not x.startswith(UPSTREAM) for x in r)}
+    if other:
+        out["other_reasons"] = other
+    return out
+
+
+def test_each_jobs_code_inputs_are_exactly_the_modules_it_ran(built):
+    """The static side, job by job: the code inputs a rule lists (derived from its script's imports) are
+    exactly the grainbreak modules the job had loaded when it ended (its trace)."""
+    work, traces = built
+    r = snakemake(work, "-j2", "-n", "-F", *TARGETS)
+    assert r.returncode == 0, r.output[-3000:]
+    listed = {}
+    for block in re.split(r"\n(?=(?:local)?rule \w+:\n)", r.stdout + "\n" + r.stderr):
+        m = re.match(r"(?:local)?rule (\w+):\n", block)
+        if not m or m.group(1) in TARGETS:
+            continue
+        inp = re.search(r"^\s+input: (.*)$", block, re.M)
+        wc = re.search(r"^\s+wildcards: (.*)$", block, re.M)
+        pairs = sorted(p.split("=", 1) for p in wc.group(1).split(", ")) if wc else []
+        name = m.group(1) + "".join(f"[{k}={v}]" for k, v in pairs)
+        files = [f for f in (inp.group(1).split(", ") if inp else []) if f.startswith("src/grainbreak/")]
+        listed[name] = sorted(module_name(work, work / f) for f in files)
+    assert set(listed) == set(traces), set(listed) ^ set(traces)
+    wrong = {j: {"listed_not_run": sorted(set(listed[j]) - set(t["modules"])),
+                 "run_not_listed": sorted(set(t["modules"]) - set(listed[j]))}
+             for j, t in traces.items() if set(listed[j]) != set(t["modules"])}
+    assert wrong == {}
 
 
 def module_files(work):
@@ -90,13 +124,12 @@ def test_every_module_edit_reruns_exactly_the_jobs_that_run_it(built):
         text, st = path.read_bytes(), path.stat()
         try:
             path.write_bytes(text + b"\n# an edit\n")
-            direct, bad = split(dry_run(work), "Updated input files")
+            bad = compare(dry_run(work), "Updated input files", expected)
         finally:
             path.write_bytes(text)
             os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
-        if direct != expected or bad:
-            mismatches[rel] = {"only_rerun": sorted(direct - expected), "only_traced": sorted(expected - direct),
-                               "other_reasons": bad}
+        if bad:
+            mismatches[rel] = bad
     assert mismatches == {}
     assert "Nothing to be done" in snakemake(work, "-j2", "-n", *TARGETS).output
 
@@ -157,11 +190,10 @@ def test_every_config_edit_reruns_exactly_the_jobs_that_read_it(built):
             edit(cfg)
             path.write_text(yaml.safe_dump(cfg, sort_keys=False))
             expected = {j for j, t in traces.items() if read in t["config_reads"]}
-            direct, bad = split(dry_run(work), "Params have changed")
+            bad = compare(dry_run(work), "Params have changed", expected)
             tried.append(read)
-            if direct != expected or bad:
-                mismatches[read] = {"only_rerun": sorted(direct - expected), "only_traced": sorted(expected - direct),
-                                    "other_reasons": bad}
+            if bad:
+                mismatches[read] = bad
             assert expected, f"nothing reads {read}: the edit would test nothing"
     finally:
         path.write_text(original)

@@ -23,7 +23,7 @@ import sys
 from ..config.validate import load_config, validate_config
 from ..core.errors import GrainbreakError, InputError, NumericalError, report_line
 from ..core.paths import CONFIG_FILE
-from ..core.jsonio import write_json
+from ..core.jsonio import dumps, write_json
 from ..core.yamlio import read_yaml
 from ..model import parameters as P
 
@@ -131,8 +131,7 @@ def cmd_breakage(args):
         if isinstance(v, float) and not math.isfinite(v):
             raise NumericalError(f"{k} is not finite")
     if args.json:
-        json.dump(out, sys.stdout, indent=1, sort_keys=True)
-        sys.stdout.write("\n")
+        sys.stdout.write(dumps(out))
         return 0
     rows = [("equations", res.equations, ""), ("K1e", res.K1e, "-"), ("K2e", res.K2e, "-"),
             ("F/Delta before breakage", res.k_pre, "N/m"), ("governing criterion", res.criterion, ""),
@@ -180,8 +179,7 @@ def _print_incremental_breakage(curve, p, choices, args):
         "sign_convention": "Delta_b, F_b, F_after are magnitudes of the downward push and compressive force",
     }
     if args.json:
-        json.dump(out, sys.stdout, indent=1, sort_keys=True)
-        sys.stdout.write("\n")
+        sys.stdout.write(dumps(out))
         return 0
     for k in ("solver", "rotations", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b", "F_after",
               "max_residual"):
@@ -222,9 +220,7 @@ def cmd_curve(args):
             w.writerow({k: (f"{v:.17g}" if isinstance(v, float) else v) for k, v in r.items()})
         return 0
     if args.json:
-        json.dump({**meta, "parameters": p, "choices": choices, "points": rows}, sys.stdout, indent=1,
-                  sort_keys=True, default=float)
-        sys.stdout.write("\n")
+        sys.stdout.write(dumps({**meta, "parameters": p, "choices": choices, "points": rows}, default=float))
         return 0
     print(f"{'Delta (m)':>14} {'F (N)':>12}")
     for r in rows:

@@ -21,6 +21,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSche
 from pydantic_core import PydanticCustomError
 
 from ..core.errors import ConfigError
+from ..core.jsonio import write_text
 from ..core.paths import SCHEMA_FILE
 from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
                              STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
@@ -286,8 +287,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     text = yaml.safe_dump(json_schema(), sort_keys=False, width=110, allow_unicode=True)
     if a.write:
-        with open(SCHEMA_FILE, "w") as fh:
-            fh.write(text)
+        write_text(SCHEMA_FILE, text)
     else:
         sys.stdout.write(text)
 

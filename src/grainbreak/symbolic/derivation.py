@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..core.jsonio import write_json
+from ..core.jsonio import write_json, write_text
 from ..model import contact as cl
 from ..model.choices import BROKEN_CONTACT_TENSION, THETA_B_ENERGY
 from ..model.geometry import CONTACTS, Contact
@@ -225,12 +225,11 @@ def save(der: Derivation, json_path, tex_path):
     """Write the artefact: JSON (parseable strings + LaTeX) and a LaTeX rendering."""
     records = {name: to_record(q) for name, q in der.quantities.items()}
     write_json(json_path, {"sympy": sp.__version__, "quantities": records})
-    with open(tex_path, "w") as fh:
-        fh.write("% Derived by grainbreak.derivation from geometry and contact laws (13)-(22)\n")
-        for name, rec in records.items():
-            fh.write(f"% {name}: {rec['meaning']} (eq. {rec['eq']})\n")
-            label = name.replace("_", r"\_")
-            fh.write(f"\\[ \\mathtt{{{label}}} = {rec['latex']} \\]\n\n")
+    tex = ["% Derived by grainbreak.derivation from geometry and contact laws (13)-(22)\n"]
+    for name, rec in records.items():
+        label = name.replace("_", r"\_")
+        tex += [f"% {name}: {rec['meaning']} (eq. {rec['eq']})\n", f"\\[ \\mathtt{{{label}}} = {rec['latex']} \\]\n\n"]
+    write_text(tex_path, "".join(tex))
 
 
 def load(json_path) -> dict:
