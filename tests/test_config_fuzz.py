@@ -101,6 +101,10 @@ def test_random_config_edits_are_accepted_or_refused_in_one_line(mutations):
     (("paper_constants", "C_S"), 1e-320, "subnormal"),
     (("studies", "kL_sensitivity", "base"), ["fig5"], "studies.kL_sensitivity.base"),
     (("studies", "kL_sensitivity", "base"), {"name": "fig5"}, "studies.kL_sensitivity.base"),
+    # a sweep too large to build is refused from its size, not built (it once took the machine's memory)
+    (("studies", "kL_sensitivity", "vary"), {"alpha": {"lin": [1.0, 2.0, 10**12]}}, "at most"),
+    (("studies", "alpha_beta_map", "vary"), {"alpha": {"lin": [1.0, 2.0, 10**6]}, "beta": {"lin": [1.0, 2.0, 10**6]}},
+     "more than"),
 ])
 def test_the_four_holes_of_the_issue_are_closed(path, value, needle):
     cfg = mutate(copy.deepcopy(RAW), path, "replace", value)

@@ -18,7 +18,7 @@ from ..core.errors import ConfigError
 from ..core.yamlio import read_yaml
 from ..model.choices import CHOICES
 from ..model.parameters import SHORTCUTS, SPEC, allowed, check_value, resolve
-from ..model.sweeps import values
+from ..model.sweeps import MAX_POINTS, extent
 from .schema import Config
 
 __all__ = ["load_config", "validate_config", "STUDY_NAME"]
@@ -88,10 +88,17 @@ def _check_study(name, st, cfg, where):
     vary = st["vary"]
     if not 1 <= len(vary) <= 2:
         raise ConfigError(f"{w}.vary: must name one or two parameters to vary")
+    total, corners = 1, {}
     for k, spec in vary.items():
         if k not in SPEC and k not in SHORTCUTS and k not in CHOICES:
             raise ConfigError(f"{w}.vary.{k}: not a parameter; allowed: {' '.join(list(SPEC) + list(SHORTCUTS) + list(CHOICES))}")
-        for v in values(spec, f"{w}.vary.{k}"):
+        n, lo, hi = extent(spec, f"{w}.vary.{k}")
+        total *= n
+        if total > MAX_POINTS:
+            raise ConfigError(f"{w}.vary: more than {MAX_POINTS} points (split the sweep into several studies)")
+        # every value of a list, the bounds of a range (within them a range is monotone, so they suffice)
+        shown = spec if isinstance(spec, list) else [v for v in (lo, hi) if v is not None]
+        for v in shown:
             try:
                 if k in CHOICES:
                     if v not in CHOICES[k]:
@@ -100,10 +107,11 @@ def _check_study(name, st, cfg, where):
                     check_value(k, v)
             except ConfigError as exc:
                 raise ConfigError(f"{w}.vary.{k}: {exc}") from None
-    numeric = {k: values(spec, k) for k, spec in vary.items() if k not in CHOICES}
-    for corner in itertools.product(*[(min(v), max(v)) for v in numeric.values()]):
+        if k not in CHOICES:
+            corners[k] = (lo, hi)
+    for corner in itertools.product(*corners.values()):
         try:  # the extremes of the sweep resolve (e.g. a huge alpha x beta x k2s would overflow)
-            resolve(cfg, st["base"], dict(zip(numeric, corner)), where=f"{w}.vary at {dict(zip(numeric, corner))}")
+            resolve(cfg, st["base"], dict(zip(corners, corner)), where=f"{w}.vary at {dict(zip(corners, corner))}")
         except ConfigError as exc:
             raise ConfigError(str(exc).replace("--set: ", "")) from None
     plot = st.get("plot") or ("lines" if len(vary) == 1 else "map")

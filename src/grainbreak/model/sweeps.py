@@ -9,7 +9,49 @@ import numpy as np
 
 from ..core.errors import ConfigError
 
-__all__ = ["values"]
+__all__ = ["values", "extent", "MAX_POINTS"]
+
+#: the most points a study may have (all its varied parameters together): a 10^7-point sweep is ~1 h of
+#: the event path on one core; more would not fit in memory as a list of points
+MAX_POINTS = 10**7
+
+
+def _check_range(spec, where):
+    """(kind, a, b, n) of a {lin: [a, b, n]} / {log: [a, b, n]} range, checked (without building it)."""
+    (kind, args), = spec.items()
+    if not (kind in ("lin", "log") and isinstance(args, list) and len(args) == 3):
+        return None
+    a, b, n = args
+    if not all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in (a, b)):
+        raise ConfigError(f"{where}.{kind}: bounds must be finite numbers")
+    if isinstance(n, bool) or not isinstance(n, int) or n < 2:
+        raise ConfigError(f"{where}.{kind}: the number of points must be a whole number >= 2")
+    if n > MAX_POINTS:
+        raise ConfigError(f"{where}.{kind}: {n} points: at most {MAX_POINTS} (split the sweep into several studies)")
+    if not a < b:
+        raise ConfigError(f"{where}.{kind}: empty or reversed range [{a}, {b}]: the first bound must be smaller")
+    if kind == "log" and a <= 0:
+        raise ConfigError(f"{where}.log: bounds must be > 0")
+    return kind, a, b, n
+
+
+def extent(spec, where):
+    """(number of values, smallest, largest) of a sweep spec, checked as values() does, without building it
+    (min/max None for a list of non-numbers, e.g. the names of a choice)."""
+    if isinstance(spec, list):
+        vals = values(spec, where)
+        nums = [v for v in vals if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        return len(vals), (min(nums) if nums else None), (max(nums) if nums else None)
+    if isinstance(spec, dict) and "extra" in spec and len(spec) == 2:
+        values({"extra": spec["extra"]} | {"lin": [0, 1, 2]}, where)  # checks the extras
+        n, lo, hi = extent({k: v for k, v in spec.items() if k != "extra"}, where)
+        ex = [float(x) for x in spec["extra"]]
+        return n + len(ex), min([lo, *ex]), max([hi, *ex])
+    if isinstance(spec, dict) and len(spec) == 1:
+        r = _check_range(spec, where)
+        if r:
+            return r[3], r[1], r[2]
+    return len(values(spec, where)), None, None
 
 
 def values(spec, where):
@@ -18,6 +60,8 @@ def values(spec, where):
     if isinstance(spec, list):
         if not spec:
             raise ConfigError(f"{where}: empty list of values")
+        if len(spec) > MAX_POINTS:
+            raise ConfigError(f"{where}: {len(spec)} values: at most {MAX_POINTS}")
         return spec
     if isinstance(spec, dict) and "extra" in spec and len(spec) == 2:
         extra = spec["extra"]
@@ -27,19 +71,9 @@ def values(spec, where):
         grid = values({k: v for k, v in spec.items() if k != "extra"}, where)
         return sorted(set(grid) | {float(x) for x in extra})
     if isinstance(spec, dict) and len(spec) == 1:
-        (kind, args), = spec.items()
-        if kind in ("lin", "log") and isinstance(args, list) and len(args) == 3:
-            a, b, n = args
-            if not all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in (a, b)):
-                raise ConfigError(f"{where}.{kind}: bounds must be finite numbers")
-            if isinstance(n, bool) or not isinstance(n, int) or n < 2:
-                raise ConfigError(f"{where}.{kind}: the number of points must be a whole number >= 2")
-            if not a < b:
-                raise ConfigError(f"{where}.{kind}: empty or reversed range [{a}, {b}]: the first bound must be smaller")
-            if kind == "log":
-                if a <= 0:
-                    raise ConfigError(f"{where}.log: bounds must be > 0")
-                return list(np.geomspace(a, b, n))
-            return list(np.linspace(a, b, n))
+        r = _check_range(spec, where)
+        if r:
+            kind, a, b, n = r
+            return list(np.geomspace(a, b, n) if kind == "log" else np.linspace(a, b, n))
     raise ConfigError(f"{where}: expected a list of values or {{lin: [a, b, n]}} / {{log: [a, b, n]}} "
                       "(optionally with extra: [values])")
