@@ -65,6 +65,21 @@ sec3:
   stiffness_in_56: current # kn, kt of (56): k1n, k1s before breakage and k2n, k2s after; or k2
   tangential_from: "4-3" # (54) (contact 4-3), (55) (contact 1-3) or their mean gives eps2^pt - eps1^pt
   eps1_sign: literal # (44) as printed, or expansion_positive (lateral expansion counted positive)
+  # The elastic strain entering (56): paper_50_51 = (50), (51), (54)/(55) as printed (one homogeneous field
+  # fitted to contacts 5-3 and 4-3: "plastic" strain already in the elastic stage), zero = eps^p = 0 (the
+  # strains of (44)-(45) are elastic), least_squares = the least-squares field over all of disc 3's
+  # contacts (eps^p = 0 wherever no contact slides).
+  internal_variables: paper_50_51
+  eps2_gauge: 2R # (45) as printed; sqrt3R = the vertical centre spacing of discs 3 and 4
+  volumetric_strain: half_trace # eps_v = (eps1 + eps2)/2 as Sec. 4 defines it; trace = eps1 + eps2 (areal)
+  fL_sign: separation_positive # f^L of (50): normal force of 5-3, tension positive; or compression_positive (F^L of (18))
+  fabric: isotropic # Phi of (11): N/(2 pi) as (56); disc3 = disc 3's own four contacts
+  omega_at: centre_b # where omega is taken in (9): centre of b (as printed), contact_point, centre_a
+
+# How the claims of Sec. 4 are judged: a trend that changes by less than this between the paper's two
+# parameter sets is reported as flat (the per-cent change is given beside every verdict).
+claims:
+  flat_tolerance_percent: 1.0
 
 # The optional cross-check against LAMMPS (`snakemake -j2 crosscheck`, `grainbreak crosscheck`):
 # docs/crosscheck.md gives the map of our parameters onto LAMMPS's.

@@ -11,7 +11,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                report_html (the errata report), site (results/report.html), studies (parameter
                studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, context, indices, numeric (the
-               equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
+               equation check); conventions, parameters, sec3, impact, claims; mechanics,
+               micropolar, mechanics_impact (the breakage step and Sec. 3 as mechanics); entry
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
                (engine, compare: the LAMMPS cross-check)
     generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
@@ -21,7 +22,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                results                                                   [never imports sympy]
     symbolic   symbols, parsing (restricted parser), derivation, codegen (numpy and mpmath code)
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
-               table, Sec. 4 rules), choices, sweeps, homogenization (Sec. 3)  [never imports sympy]
+               table, Sec. 4 rules), choices, sweeps, route (the paper's route as disc states),
+               homogenization (Sec. 3)                                     [never imports sympy]
     core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each

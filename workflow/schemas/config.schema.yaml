@@ -89,6 +89,20 @@ $defs:
     - broken_contact_tension
     title: Choices
     type: object
+  Claims:
+    additionalProperties: false
+    description: How the claims of Sec. 4 are judged (grainbreak.audit.claims).
+    properties:
+      flat_tolerance_percent:
+        default: 1.0
+        description: a trend whose change between the paper's two sets is smaller than this (per cent) is reported
+          as flat
+        maximum: 100
+        minimum: 0
+        title: Flat Tolerance Percent
+        type: number
+    title: Claims
+    type: object
   Crosscheck:
     additionalProperties: false
     description: The optional cross-check against LAMMPS (docs/crosscheck.md).
@@ -422,6 +436,51 @@ $defs:
         - literal
         - expansion_positive
         title: Eps1 Sign
+      internal_variables:
+        default: paper_50_51
+        description: 'the elastic strain of (56): (50), (51), (54)/(55) as printed, eps^p = 0, or the least-squares
+          field over disc 3''s contacts'
+        enum:
+        - paper_50_51
+        - zero
+        - least_squares
+        title: Internal Variables
+      eps2_gauge:
+        default: 2R
+        description: 'gauge length of (45): 2R as printed or sqrt(3) R (centres of 3 and 4)'
+        enum:
+        - 2R
+        - sqrt3R
+        title: Eps2 Gauge
+      volumetric_strain:
+        default: half_trace
+        description: 'eps_v: (eps1 + eps2)/2 as Sec. 4 defines it, or the areal strain eps1 + eps2'
+        enum:
+        - half_trace
+        - trace
+        title: Volumetric Strain
+      fL_sign:
+        default: separation_positive
+        description: 'f^L of (50): separation-positive force of contact 5-3, or F^L of (18)'
+        enum:
+        - separation_positive
+        - compression_positive
+        title: Fl Sign
+      fabric:
+        default: isotropic
+        description: 'Phi of (11): isotropic N/(2 pi) as (56), or disc 3''s four contacts'
+        enum:
+        - isotropic
+        - disc3
+        title: Fabric
+      omega_at:
+        default: centre_b
+        description: 'where omega is taken in (9): centre of b (as printed), contact point, centre of a'
+        enum:
+        - centre_b
+        - contact_point
+        - centre_a
+        title: Omega At
     title: Sec3
     type: object
   Sec3Figure:
@@ -541,6 +600,8 @@ properties:
     $ref: '#/$defs/Solver'
   sec3:
     $ref: '#/$defs/Sec3'
+  claims:
+    $ref: '#/$defs/Claims'
   crosscheck:
     $ref: '#/$defs/Crosscheck'
   benchmarks:

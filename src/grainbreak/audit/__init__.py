@@ -1,6 +1,7 @@
 """The audit: every printed equation item checked against the derivation or the laws in code
-(references, comparison, correction search), the conventions and text, the Sec. 4 parameters, the
-Sec. 3 choices, the impact of each erratum, and the claims of Secs. 2.4 and 4."""
+(references, comparison, correction search), the conventions and text, the breakage step and Sec. 3 as
+mechanics (mechanics, micropolar, mechanics_impact), the Sec. 4 parameters, the Sec. 3 choices, the
+impact of each erratum, and the claims of Secs. 2.4 and 4."""
 
 from ..core.lazy import exports
 
@@ -8,6 +9,7 @@ __all__, __getattr__, __dir__ = exports(__name__, {
     "entry": ["STATUSES", "ERRATA", "Entry"],
     "check": ["run", "check_item"],
     "conventions": ["extra_entries"],
+    "mechanics": ["mechanics_entries"],
     "parameters": ["parameter_entries"],
     "sec3": ["sec3_entries"],
     "impact": ["impacts", "validity_at_paper_sets"],

@@ -2,9 +2,12 @@
 
 Every verdict comes from the generated closed-form code (derived and, where the printed formulas
 say something, printed), at the paper's parameter sets and over a sweep of alpha and beta.
-Verdicts: holds, fails, partial (holds only in part of the range, with the range), unverifiable.
-Stress statements are judged on -sigma_d of (56) along the paper's route (grainbreak.homogenization,
-config sec3); the verdict on the force counterpart (F_b, F_b - F_after) is given beside it.
+Verdicts: holds, fails, partial (holds only in part of the range, with the range), flat (the change
+between the paper's two sets is within config claims.flat_tolerance_percent), unverifiable; beside each
+trend verdict its size (per-cent change between the paper's two sets).  Stress statements are judged on
+-sigma_d of (56) along the paper's route (grainbreak.homogenization, config sec3); the verdict on the
+force counterpart (F_b, F_b - F_after) is given beside it, and the verdicts under the other readings
+of Sec. 3 (READINGS); where a verdict holds by construction of the method ((42)-(43)), it says so.
 """
 
 from __future__ import annotations
@@ -14,12 +17,13 @@ import os
 import numpy as np
 
 from ..core.errors import TranscriptionError
+from ..model.choices import EPS2_GAUGE, INTERNAL_VARIABLES, VOLUMETRIC_STRAIN
 from ..model.homogenization import closed_form_path
 from ..model.parameters import ratios, resolve, resolve_choices, sec4_rules
 from ..paper.transcription import read_paper_yaml
 from ..solve.closedform import evaluate
 
-__all__ = ["TESTS", "ALPHAS", "BETAS", "load_claims", "evaluate_claims"]
+__all__ = ["TESTS", "TREND", "READINGS", "ALPHAS", "BETAS", "load_claims", "evaluate_claims"]
 
 ALPHAS = np.round(np.geomspace(1.05, 10.0, 40), 6)
 BETAS = np.round(np.geomspace(0.2, 5.0, 40), 6)
@@ -55,22 +59,34 @@ def _p(base, alpha, beta, k2s, kL_ratio):
     return {**base, **sec4_rules(k2s, alpha, beta, kL_ratio)}
 
 
-SEC3 = {}
+#: the trend claims: test -> (varied ratio, quantity at breakage, sign of the claimed trend, group)
+TREND = {"alpha_peak": ("alpha", "sigma_peak", +1, "sigma"), "alpha_drop": ("alpha", "sigma_drop", +1, "sigma"),
+         "alpha_strain": ("alpha", "eps2_mag", +1, "strain"),
+         "alpha_contraction": ("alpha", "contraction", +1, "contraction"),
+         "beta_peak": ("beta", "sigma_peak", +1, "sigma"), "beta_drop": ("beta", "sigma_drop", +1, "sigma"),
+         "beta_contraction": ("beta", "contraction", -1, "contraction")}
+SEC3_READINGS = {"internal_variables": INTERNAL_VARIABLES, "eps2_gauge": EPS2_GAUGE,
+                 "volumetric_strain": VOLUMETRIC_STRAIN}
+
+#: other readings of Sec. 3 under which the trend claims are judged as well (derived equations): the
+#: readings of sec3.internal_variables with eps^p = 0 before breakage for the stress claims, the strain
+#: axis and the volumetric strain for the strain and contraction claims
+READINGS = {"sigma": ("internal_variables",), "strain": ("eps2_gauge",), "contraction": ("volumetric_strain", "eps2_gauge")}
 
 
-def _at_breakage(mod, p, choices):
+def _at_breakage(mod, p, choices, sec3):
     r = evaluate(mod, p, choices)
     if r.Delta_b is None:
         return None
-    path = closed_form_path(p, SEC3, r)  # the paper's route through Sec. 3
+    path = closed_form_path(p, sec3, r)  # the paper's route through Sec. 3
     sig_b, sig_a = -path[1]["sigma_d"], -path[2]["sigma_d"]
-    D = -r.Delta_b  # signed Delta < 0
-    eps1 = -r.K1e * D / (2 * p["R"])  # (44): u_x(3) / 2R with u_x(3) = -u = -K1e Delta
-    eps2 = r.K2e * D / (2 * p["R"])  # (45): u_y(3) / 2R
+    eps1, eps2 = path[1]["eps1"], path[1]["eps2"]  # (44), (45) at breakage
+    half = 0.5 if sec3["volumetric_strain"] == "half_trace" else 1.0
     return {"F_b": r.F_b, "drop": (r.F_b - r.F_after) if r.F_after is not None else None, "Delta_b": r.Delta_b,
-            "eps2_b": eps2, "eps1_b": eps1, "eps2_mag": abs(eps2), "contraction": -(eps1 + eps2) / 2,
-            # the other reading of (44): lateral expansion counted positive (disc 3 on the right)
-            "contraction_alt": -(-eps1 + eps2) / 2, "K1e": r.K1e,
+            "F_after_over_F_b": None if r.F_after is None else r.F_after / r.F_b,
+            "eps2_b": eps2, "eps1_b": eps1, "eps2_mag": abs(eps2), "contraction": -path[1]["eps_v"],
+            # the other reading of (44): its sign of eps1 flipped (literal <-> expansion positive)
+            "contraction_alt": -half * (-eps1 + eps2), "K1e": r.K1e,
             "sigma_peak": sig_b, "sigma_drop": sig_b - sig_a,
             "criterion": r.criterion}
 
@@ -81,7 +97,7 @@ def _monotone(mod, base, which, key, sign, fixed, k2s, kL_ratio, choices):
     vals = []
     for g in grid:
         a, b = (g, fixed) if which == "alpha" else (fixed, g)
-        res = _at_breakage(mod, _p(base, a, b, k2s, kL_ratio), choices)
+        res = _at_breakage(mod, _p(base, a, b, k2s, kL_ratio), choices, base["_sec3"])
         vals.append(np.nan if res is None or res[key] is None else res[key])
     vals = np.array(vals)
     ok = sign * np.diff(vals) > 0
@@ -92,18 +108,29 @@ def _monotone(mod, base, which, key, sign, fixed, k2s, kL_ratio, choices):
 def _pairs(mod, base, sets, key):
     out = {}
     for label, p in sets.items():
-        res = _at_breakage(mod, p, base["_choices"])
+        res = _at_breakage(mod, p, base["_choices"], base["_sec3"])
         out[label] = None if res is None else res[key]
     return out
 
 
+def _effect(v0, v1):
+    """Per-cent change from the first to the second of the paper's sets (None where undefined)."""
+    if v0 is None or v1 is None or v0 == 0:
+        return None
+    return 100.0 * (v1 - v0) / abs(v0)
+
+
 def _trend_claim(mods, base, which, key, sign, fixed, k2s, pair_sets, proxy=""):
-    lines, verdicts = [], {}
+    """Verdicts (holds, partial, fails; flat when the change between the paper's two sets is within
+    base['_tol'] per cent), evidence lines, and the per-cent change at the paper's sets, per module."""
+    lines, verdicts, effects = [], {}, {}
+    tol = base["_tol"]
     for label, mod in mods.items():
         pairs = _pairs(mod, base, pair_sets, key)
         names = list(pairs)
         v0, v1 = pairs[names[0]], pairs[names[1]]
         at_paper = (v0 is not None and v1 is not None and sign * (v1 - v0) > 0)
+        effect = _effect(v0, v1)
         vals, ok, good, grid = _monotone(mod, base, which, key, sign, fixed, k2s, base["_kL_ratio"], base["_choices"])
         if ok.all():
             verdict = "holds"
@@ -117,13 +144,43 @@ def _trend_claim(mods, base, which, key, sign, fixed, k2s, pair_sets, proxy=""):
             where = f"only for {which} in " + ", ".join(f"[{a:g}, {b:g}]" for a, b in spans)
         if not at_paper and verdict == "holds":
             verdict = "partial"
+        flat = effect is not None and abs(effect) < tol
+        if flat:
+            verdict = "flat"
         verdicts[label] = verdict
-        lines.append(f"{label}: {key} = {_fmt(v0)} ({names[0]}) -> {_fmt(v1)} ({names[1]}): "
-                     f"{'as claimed' if at_paper else 'NOT as claimed'} at the paper's values; "
+        effects[label] = None if effect is None else round(effect, 4)
+        change = "—" if effect is None else f"{effect:+.2f} %"
+        lines.append(f"{label}: {key} = {_fmt(v0)} ({names[0]}) -> {_fmt(v1)} ({names[1]}), {change}: "
+                     f"{'as claimed' if at_paper else 'NOT as claimed'} at the paper's values"
+                     f"{f' but within the tolerance of {tol:g} %: flat' if flat else ''}; "
                      f"monotone {'increase' if sign > 0 else 'decrease'} {where}")
     if proxy:
         lines.append(proxy)
-    return verdicts, lines
+    return verdicts, lines, effects
+
+
+def _readings(mods, base, group, which, key, sign, fixed, k2s, pair_sets):
+    """The claim under every other value of the sec3 choices of READINGS[group] (derived equations)."""
+    out, lines = {}, []
+    for choice in READINGS[group]:
+        for alt in SEC3_READINGS[choice]:
+            if alt == base["_sec3"][choice]:
+                continue
+            b = {**base, "_sec3": {**base["_sec3"], choice: alt}}
+            v, ls, eff = _trend_claim({"derived": mods["derived"]}, b, which, key, sign, fixed, k2s, pair_sets)
+            out[f"{choice}={alt}"] = {"verdict": v["derived"], "effect_percent": eff["derived"]}
+            lines += [f"reading {choice} = {alt}: {x}" for x in ls]
+    return out, lines
+
+
+def _by_construction(mod, base, fixed, k2s):
+    """max |alpha F_after / F_b - 1| over the alpha sweep: (43) gives F_after = F_b / alpha by construction."""
+    dev = 0.0
+    for a in ALPHAS:
+        res = _at_breakage(mod, _p(base, a, fixed, k2s, base["_kL_ratio"]), base["_choices"], base["_sec3"])
+        if res is not None and res["F_after_over_F_b"] is not None:
+            dev = max(dev, abs(a * res["F_after_over_F_b"] - 1.0))
+    return dev
 
 
 def _spans(good):
@@ -164,8 +221,7 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
     """Every claim of paper/claims.yaml at the parameter sets of config `figures` (Fig. 5, the alpha
     pair of Fig. 6, the beta pair of Fig. 7) and over sweeps of alpha (at Fig. 6's beta and k2s) and of
     beta (at Fig. 7's alpha and k2s); stresses along the paper's route through Sec. 3 (config sec3)."""
-    SEC3.clear()
-    SEC3.update(config["sec3"])
+    sec3 = config["sec3"]
     figs = config["figures"]
     choices = resolve_choices(config)
     kL_ratio = config["choices"]["kL_over_k2s"]
@@ -176,6 +232,8 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
     base = dict(next(iter(alpha_sets.values())))
     base["_kL_ratio"] = kL_ratio
     base["_choices"] = choices
+    base["_sec3"] = sec3
+    base["_tol"] = config["claims"]["flat_tolerance_percent"]
     clean = {k: v for k, v in base.items() if not k.startswith("_")}
     beta6, k2s6 = _common(alpha_sets, "beta"), _common(alpha_sets, "k2s")
     alpha7, k2s7 = _common(beta_sets, "alpha"), _common(beta_sets, "k2s")
@@ -235,38 +293,43 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
                 verdicts[label] = "holds" if r.F_after is not None and r.F_after < r.F_b else "fails"
                 lines.append(f"{label}: F rises linearly to F_b = {r.F_b:.4g} N and drops to {_fmt(r.F_after)} N "
                              f"({100 * (1 - r.F_after / r.F_b):.1f} % drop)")
+            r = evaluate(derived_mod, p_fig5, choices)
+            dev = _by_construction(derived_mod, base, beta6, k2s6)
+            ent["by_construction"] = (
+                f"the drop to F_after/F_b = {r.F_after / r.F_b:.6g} = 1/alpha (alpha = {ratios(p_fig5)['alpha']:g}) is "
+                "built into (42)-(43), not predicted (entry (42)/equilibrium): the displacements are kept and every "
+                f"bond stiffness is divided by alpha; max |alpha F_after/F_b - 1| = {dev:.1g} over alpha in "
+                f"[{ALPHAS[0]:g}, {ALPHAS[-1]:g}]")
+            lines.append("by construction: " + ent["by_construction"])
             ent.update(verdict=verdicts, evidence=lines)
-        elif t in ("alpha_peak", "alpha_drop", "alpha_strain", "alpha_contraction"):
-            key = {"alpha_peak": "sigma_peak", "alpha_drop": "sigma_drop", "alpha_strain": "eps2_mag",
-                   "alpha_contraction": "contraction"}[t]
-            proxy = STRESS_NOTE if t in ("alpha_peak", "alpha_drop") else (
-                "strain at breakage |eps2| = K2e Delta_b / 2R ((45)); K2e barely changes, so it follows Delta_b"
-                if t == "alpha_strain" else "contraction = -(eps1 + eps2)/2 at breakage, strains of (44)-(45)")
-            v, lines = _trend_claim(mods, {**base}, "alpha", key, +1, beta6, k2s6, alpha_sets, proxy)
-            if t in ("alpha_peak", "alpha_drop"):
-                vf, lf = _trend_claim(mods, {**base}, "alpha", "F_b" if t == "alpha_peak" else "drop", +1, beta6,
-                                      k2s6, alpha_sets)
+        elif t in TREND:
+            which, key, sign, group = TREND[t]
+            fixed, k2s, pair_sets = (beta6, k2s6, alpha_sets) if which == "alpha" else (alpha7, k2s7, beta_sets)
+            proxy = {"sigma": STRESS_NOTE,
+                     "strain": f"strain at breakage |eps2| = |u_y(3)| / {sec3['eps2_gauge']} ((45)) at Delta_b",
+                     "contraction": f"contraction = -eps_v at breakage (volumetric_strain = "
+                                    f"{sec3['volumetric_strain']}), strains of (44)-(45)"}[group]
+            v, lines, eff = _trend_claim(mods, base, which, key, sign, fixed, k2s, pair_sets, proxy)
+            ent["effect_percent"], ent["flat_tolerance_percent"] = eff, base["_tol"]
+            if group == "sigma":
+                vf, lf, ef = _trend_claim(mods, base, which, "F_b" if t.endswith("peak") else "drop", +1, fixed, k2s,
+                                          pair_sets)
                 lines += [f"force counterpart: {x}" for x in lf]
-                ent["force_verdict"] = vf
-            if t == "alpha_contraction":
-                v2, l2 = _trend_claim(mods, {**base}, "alpha", "contraction_alt", +1, beta6, k2s6, alpha_sets)
-                lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
-                ent["verdict_other_reading_of_44"] = v2
-            ent.update(verdict=v, evidence=lines)
-        elif t in ("beta_peak", "beta_drop", "beta_contraction"):
-            key = {"beta_peak": "sigma_peak", "beta_drop": "sigma_drop", "beta_contraction": "contraction"}[t]
-            sign = -1 if t == "beta_contraction" else +1
-            proxy = STRESS_NOTE if t != "beta_contraction" else "contraction = -(eps1 + eps2)/2 at breakage"
-            v, lines = _trend_claim(mods, {**base}, "beta", key, sign, alpha7, k2s7, beta_sets, proxy)
-            if t != "beta_contraction":
-                vf, lf = _trend_claim(mods, {**base}, "beta", "F_b" if t == "beta_peak" else "drop", +1, alpha7,
-                                      k2s7, beta_sets)
-                lines += [f"force counterpart: {x}" for x in lf]
-                ent["force_verdict"] = vf
-            if t == "beta_contraction":
-                v2, l2 = _trend_claim(mods, {**base}, "beta", "contraction_alt", sign, alpha7, k2s7, beta_sets)
-                lines += [f"other reading of (44) (lateral expansion positive): {x}" for x in l2]
-                ent["verdict_other_reading_of_44"] = v2
+                ent["force_verdict"], ent["force_effect_percent"] = vf, ef
+            if group == "contraction":
+                v2, l2, e2 = _trend_claim(mods, base, which, "contraction_alt", sign, fixed, k2s, pair_sets)
+                lines += [f"other reading of (44) (eps1 of the other sign): {x}" for x in l2]
+                ent["verdict_other_reading_of_44"], ent["effect_other_reading_of_44"] = v2, e2
+            ent["readings"], lr = _readings(mods, base, group, which, key, sign, fixed, k2s, pair_sets)
+            lines += lr
+            if t == "alpha_drop":
+                rel = _pairs(derived_mod, base, pair_sets, "F_after_over_F_b")
+                dev = _by_construction(derived_mod, base, fixed, k2s)
+                ent["by_construction"] = (
+                    "the force drop is F_b (1 - F_after/F_b) with F_after/F_b = 1/alpha built into (42)-(43) (entry "
+                    "(42)/equilibrium): F_after/F_b = " + ", ".join(f"{k}: {x:.6g}" for k, x in rel.items()) +
+                    f"; max |alpha F_after/F_b - 1| = {dev:.1g} over alpha in [{ALPHAS[0]:g}, {ALPHAS[-1]:g}]")
+                lines.append("by construction: " + ent["by_construction"])
             ent.update(verdict=v, evidence=lines)
         else:
             ent.update(verdict={"derived": "unverifiable"}, evidence=[f"no evaluation named {t!r}"])

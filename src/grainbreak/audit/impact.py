@@ -10,6 +10,7 @@ from ..model.parameters import figure_sets, resolve
 from ..solve.closedform import breakage, evaluate
 from ..symbolic.parsing import parse
 from ..symbolic.symbols import S
+from .mechanics_impact import MECHANICS_IMPACTS
 
 __all__ = ["QUANTITIES", "impacts", "validity_at_paper_sets"]
 
@@ -81,7 +82,9 @@ def impacts(entries, derived_mod, printed_mod, config, choices, printed_params, 
         if e.status in ("consistent", "unverifiable"):
             continue
         imp = None
-        if e.id == "35" and e.item in corrected_funcs:
+        if (e.id, e.item) in MECHANICS_IMPACTS:
+            imp = MECHANICS_IMPACTS[(e.id, e.item)](derived_mod, config, choices)
+        elif e.id == "35" and e.item in corrected_funcs:
             new = _results(_Mod(printed_mod, {e.item: corrected_funcs[e.item]}), config, choices)
             pct = _pct(new, base)
             imp = {"scope": "printed closed form with this correction alone, vs as printed",

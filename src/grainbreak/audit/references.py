@@ -12,6 +12,7 @@ import sympy as sp
 from ..model import contact as cl
 from ..symbolic.parsing import parse
 from ..symbolic.symbols import S
+from . import micropolar
 from .context import Expected, sub
 from .indices import THC, X1, X2, ctx_sec3
 
@@ -63,25 +64,30 @@ def _kinematics_19(ctx):
 
 def homogeneous_contact(ctx, eps_plastic=None, kappa_plastic=None):
     """(8)-(10) from (19)-(22): disc a at x_b + 2R n, homogeneous gradient g and curvature kappa,
-    omega at the centre of b.  Returns (du_en, du_et, dw_e) in eps_ij = g_ij + e_ij3 omega, with the
-    elastic parts eps - eps_plastic, kappa - kappa_plastic where plastic names are given."""
-    R = S("R")
-    n = ctx_sec3()["n"]
-    omega = sp.Symbol("omega", real=True)
-    eps = {(i, j): sp.Symbol(f"eps{i}{j}", real=True) for i in (1, 2) for j in (1, 2)}
-    kap = {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
-    e3 = {(1, 2): 1, (2, 1): -1, (1, 1): 0, (2, 2): 0}
-    g = {(i, j): eps[i, j] - e3[i, j] * omega for i in (1, 2) for j in (1, 2)}
-    ua = tuple(sum(g[i, j] * 2 * R * n[j - 1] for j in (1, 2)) for i in (1, 2))
-    wa = omega + sum(kap[i] * 2 * R * n[i - 1] for i in (1, 2))
-    du_n, du_s = cl.normal_shear(ua, (0, 0), wa, omega, n, R)
-    out = [sp.expand(du_n), sp.expand(du_s), sp.expand(cl.relative_rotation(wa, omega))]
-    sub = {}
-    if eps_plastic:
-        sub.update({eps[i, j]: eps[i, j] - sp.Symbol(f"{eps_plastic}{i}{j}", real=True) for (i, j) in eps})
-    if kappa_plastic:
-        sub.update({kap[i]: kap[i] - sp.Symbol(f"{kappa_plastic}{i}", real=True) for i in kap})
-    return [sp.expand(e.xreplace(sub)) for e in out]
+    omega at the centre of b (grainbreak.audit.micropolar.homogeneous_contact with s = 0).  Returns
+    (du_en, du_et, dw_e) in eps_ij = g_ij + e_ij3 omega, with the elastic parts eps - eps_plastic,
+    kappa - kappa_plastic where plastic names are given."""
+    return micropolar.homogeneous_contact(ctx_sec3()["n"], 0, eps_plastic, kappa_plastic)
+
+
+def _rigid_rotation(ctx):
+    eps, kap, other = micropolar.rigid_rotation()
+    zero = all(v == 0 for v in eps.values()) and all(k == 0 for k in kap)
+    return Expected(None, "definition", status="consistent" if zero else "inconsistent", evidence=(
+        "checked (sympy): a rigid rotation u = omega0 e3 x x with a uniform omega = omega0 gives eps_ij = "
+        + sp.sstr({f"{i}{j}": v for (i, j), v in eps.items()}) + f" and kappa = {sp.sstr(kap)}, as a strain must; "
+        f"with e_ij3 of the other sign (1) would give eps_12 = {sp.sstr(other)}, so the printed sign is the one "
+        "that fits counter-clockwise omega (the sign of (19))"))
+
+
+def _dissipation(ctx):
+    rest, D = micropolar.dissipation_7()
+    return Expected(None, "definition", status="consistent" if rest == 0 else "inconsistent", evidence=(
+        "checked (sympy): with psi depending on eps, kappa only through eps - eps^p and kappa - kappa^p "
+        "(any function), d psi / d eps^p = -sigma and d psi / d kappa^p = -mu, so (7) gives "
+        f"D - (sigma_ij d eps^p_ij + mu_i d kappa^p_i) = {sp.sstr(rest)}: D is the plastic work, and the "
+        "second law (D > 0 when plastic deformation occurs) is a condition on it. Assumed: psi(eps - eps^p, "
+        "kappa - kappa^p), the form (8)-(10) give it"))
 
 
 def _build_8_10(which, eps_plastic="eps_p"):
@@ -198,13 +204,13 @@ def _at_b(name, factor):
 U1 = {"u": "u1", "v": "u2"}
 
 REFERENCES = {
-    ("1", "eps"): _definition(),
+    ("1", "eps"): _rigid_rotation,
     ("2", "kappa"): _definition(),
     ("3", "force_balance"): _virtual_work("force"),
     ("4", "moment_balance"): _virtual_work("moment"),
     ("5", "stress"): _definition(),
     ("6", "couple_stress"): _definition(),
-    ("7", "dissipation"): _definition(),
+    ("7", "dissipation"): _dissipation,
     ("8", "du_en"): _build_8_10(0),
     ("9", "du_et"): _build_8_10(1),
     ("10", "dw_e"): _build_8_10(2),

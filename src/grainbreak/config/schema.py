@@ -22,8 +22,9 @@ from pydantic_core import PydanticCustomError
 
 from ..core.errors import ConfigError
 from ..core.paths import SCHEMA_FILE
-from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
-                             STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
+from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, EPS2_GAUGE, FABRIC, FL_SIGN,
+                             INTERNAL_VARIABLES, OMEGA_AT, PLOTS, ROTATIONS, ROUTES, STIFFNESS_IN_56,
+                             TANGENTIAL_FROM, THETA_B_ENERGY, VOLUMETRIC_STRAIN)
 from ..model.parameters import SHORTCUTS, SPEC, check_value
 
 __all__ = ["Config", "json_schema", "fail"]
@@ -215,6 +216,23 @@ class Sec3(Section):
     stiffness_in_56: Choice(STIFFNESS_IN_56, "kn, kt of (56): the current ones (k1 before breakage) or k2") = "current"
     tangential_from: Choice(TANGENTIAL_FROM, "which of (54), (55) gives eps2^pt - eps1^pt") = "4-3"
     eps1_sign: Choice(EPS1_SIGN, "(44) as printed, or lateral expansion counted positive") = "literal"
+    internal_variables: Choice(INTERNAL_VARIABLES, "the elastic strain of (56): (50), (51), (54)/(55) as printed, "
+                               "eps^p = 0, or the least-squares field over disc 3's contacts") = "paper_50_51"
+    eps2_gauge: Choice(EPS2_GAUGE, "gauge length of (45): 2R as printed or sqrt(3) R (centres of 3 and 4)") = "2R"
+    volumetric_strain: Choice(VOLUMETRIC_STRAIN, "eps_v: (eps1 + eps2)/2 as Sec. 4 defines it, or the areal "
+                              "strain eps1 + eps2") = "half_trace"
+    fL_sign: Choice(FL_SIGN, "f^L of (50): separation-positive force of contact 5-3, or F^L of (18)") = \
+        "separation_positive"
+    fabric: Choice(FABRIC, "Phi of (11): isotropic N/(2 pi) as (56), or disc 3's four contacts") = "isotropic"
+    omega_at: Choice(OMEGA_AT, "where omega is taken in (9): centre of b (as printed), contact point, centre "
+                     "of a") = "centre_b"
+
+
+class Claims(Section):
+    """How the claims of Sec. 4 are judged (grainbreak.audit.claims)."""
+
+    flat_tolerance_percent: Num("a trend whose change between the paper's two sets is smaller than this "
+                                "(per cent) is reported as flat", 0, 100) = 1.0
 
 
 class Crosscheck(Section):
@@ -268,6 +286,7 @@ class Config(Section):
     figures: Figures
     solver: Solver = Field(default_factory=Solver)
     sec3: Sec3 = Field(default_factory=Sec3)
+    claims: Claims = Field(default_factory=Claims)
     crosscheck: Crosscheck = Field(default_factory=Crosscheck)
     benchmarks: Benchmarks = Field(default_factory=Benchmarks)
     studies: dict[str, Study] = Field(default_factory=dict)

@@ -8,7 +8,8 @@ code that implements a choice branches on these names.
 from __future__ import annotations
 
 __all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY",
-           "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "ROUTES", "PLOTS"]
+           "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "INTERNAL_VARIABLES", "EPS2_GAUGE",
+           "VOLUMETRIC_STRAIN", "FL_SIGN", "FABRIC", "OMEGA_AT", "OMEGA_AT_FACTOR", "ROUTES", "PLOTS"]
 
 #: which rotational energy enters psi_after of (40)
 THETA_B_ENERGY = ("paper_38", "all_contacts")
@@ -28,6 +29,23 @@ CELL_AREA = ("hexagonal",)  # or an area in m^2
 STIFFNESS_IN_56 = ("current", "k2")
 TANGENTIAL_FROM = ("4-3", "1-3", "mean")
 EPS1_SIGN = ("literal", "expansion_positive")
+#: the elastic strain of (56): (50), (51), (54)/(55) as printed (eps^p fitted to contacts 5-3 and 4-3),
+#: eps^p = 0 (the strains of (44)-(45) are elastic), or the least-squares homogeneous field over all of
+#: disc 3's contacts (eps^p = 0 wherever no contact slides)
+INTERNAL_VARIABLES = ("paper_50_51", "zero", "least_squares")
+#: the gauge length of (45): 2R as printed, or sqrt(3) R (the vertical centre spacing of discs 3 and 4)
+EPS2_GAUGE = ("2R", "sqrt3R")
+#: eps_v of Figs. 6-7: (eps1 + eps2)/2 as Sec. 4 defines it, or the 2-D volumetric (areal) strain eps1 + eps2
+VOLUMETRIC_STRAIN = ("half_trace", "trace")
+#: f^L of (50): the separation-positive normal force of contact 5-3 (the printed minus sign with (8)), or
+#: the compression-positive F^L of (18)
+FL_SIGN = ("separation_positive", "compression_positive")
+#: Phi of (11): the isotropic N/(2 pi) of (56), or disc 3's own four contacts (a sum of Dirac masses)
+FABRIC = ("isotropic", "disc3")
+#: where omega is taken in (9): at the centre of disc b (as printed), at the contact point, at the centre of a
+OMEGA_AT = ("centre_b", "contact_point", "centre_a")
+#: the factor of the 2 R^2 kappa.n term of (9) for each OMEGA_AT (1 - 2 s, s the fraction of the way b -> a)
+OMEGA_AT_FACTOR = {"centre_b": 1.0, "contact_point": 0.0, "centre_a": -1.0}
 
 # parameter studies (config `studies`; grainbreak.outputs.studies implements them)
 ROUTES = ("closed", "events", "incremental")

@@ -41,7 +41,7 @@ def fig5_data(derived_mod, printed_mod, p, choices, delta_max_over_delta_b):
     return out
 
 
-SEC3_X_NOTE = ("x-axis: -eps2 = -u_y(3)/2R, the axial (vertical) compressive strain of the element through "
+SEC3_X_NOTE = ("x-axis: -eps2 = -u_y(3)/{gauge}, the axial (vertical) compressive strain of the element through "
                "disc 3 (45) -- the strain conjugate to the loading direction; the paper does not name its x-axis.")
 SEC3_KEYS = ("Delta", "eps1", "eps2", "eps_v", "sigma_d", "sigma_d_avg", "X_t_43", "X_t_13")
 
@@ -58,7 +58,8 @@ def sec3_data(cfg, fig, derived_mod, printed_mod):
     sec3 = cfg["sec3"]
     sol = dict(cfg["solver"])
     choices = resolve_choices(cfg)
-    out = {"figure": fig, "sec3": sec3, "solver": sol, "choices": choices, "x_note": SEC3_X_NOTE, "sets": {}}
+    out = {"figure": fig, "sec3": sec3, "solver": sol, "choices": choices, "sets": {},
+           "x_note": SEC3_X_NOTE.format(gauge={"2R": "2R", "sqrt3R": "sqrt(3)R"}[sec3["eps2_gauge"]])}
     for name in cfg["figures"][fig]["parameter_sets"]:
         p = resolve(cfg, name)
         entry = {"parameters": p, "alpha": p["k1s"] / p["k2s"], "beta": p["k2n"] / p["k2s"]}

@@ -52,20 +52,21 @@ def plot_sec3(data, pdf_path, png_path):
         pts = s["solver"]["points"]
         ax1.plot([-pt["eps2"] * 1e3 for pt in pts], [-pt["sigma_d_avg"] for pt in pts], color=color, ls=":",
                  lw=1.0, label=f"{tag}: solver, average stress (1/V) Σ f l")
-    ax1.set_xlabel("−ε₂ (‰), axial compressive strain at disc 3")
+    sec3 = data["sec3"]
+    gauge = {"2R": "2R", "sqrt3R": "√3R"}[sec3["eps2_gauge"]]
+    ax1.set_xlabel(f"−ε₂ = −u_y(3)/{gauge} (‰), axial compressive strain at disc 3")
     ax1.set_ylabel("−σ_d = (σ₁ − σ₂)/2 (N/m, 2-D; (56))")
     ax2.set_xlabel("−ε₂ (‰)")
-    ax2.set_ylabel("−ε_v = −(ε₁ + ε₂)/2 (‰), contraction positive")
+    ax2.set_ylabel({"half_trace": "−ε_v = −(ε₁ + ε₂)/2 (‰)\nSec. 4's definition, contraction positive",
+                    "trace": "−ε_v = −(ε₁ + ε₂) (‰)\nareal strain, contraction positive"}[sec3["volumetric_strain"]])
     ax1.set_xlim(left=0)
     ax2.set_xlim(left=0)
     ax1.legend(fontsize=6, loc="upper left")
     num = "6" if data["figure"] == "fig6" else "7"
     fig.suptitle(f"Fig. {num} reproduced: {'α' if vary == 'alpha' else 'β'} varied — stress–strain (left) and "
                  "volumetric strain (right)", fontsize=10)
-    sec3 = data["sec3"]
-    fig.text(0.01, 0.01, data["x_note"] + f"\nSec. 3 choices: N = {sec3['contacts_per_particle']}, V = "
-             f"{sec3['cell_area']}, stiffness in (56): {sec3['stiffness_in_56']}, X from {sec3['tangential_from']}, "
-             f"eps1 of (44): {sec3['eps1_sign']}. The original curves are not available (no figure images).",
-             fontsize=6, va="bottom")
-    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    choices = textwrap.fill("Sec. 3 choices: " + ", ".join(f"{k} = {v}" for k, v in sec3.items())
+                            + ". The original curves are not available (no figure images).", 210)
+    fig.text(0.01, 0.01, data["x_note"] + "\n" + choices, fontsize=6, va="bottom")
+    fig.tight_layout(rect=(0, 0.09, 1, 0.95))
     save(fig, pdf_path, png_path, dpi=150)

@@ -73,6 +73,8 @@ def impact_text(e):
     imp = e.get("impact")
     if not imp:
         return ""
+    if imp.get("summary"):
+        return imp["summary"]
     if imp.get("percent") and "fig5" in imp["percent"] and isinstance(imp["percent"]["fig5"], dict) \
             and "Delta_b" in imp["percent"]["fig5"]:
         f5 = imp["percent"]["fig5"]
@@ -141,13 +143,26 @@ TIMING_NOTE = ("Run times are not shown here: they are this machine's, vary from
 
 
 def verdict_text(c):
-    """A claim's verdicts, with the force-proxy and other-reading verdicts where there are any."""
-    join = lambda d: ", ".join(f"{k}: {x}" for k, x in d.items())  # noqa: E731
-    v = join(c["verdict"])
+    """A claim's verdicts with their size (per-cent change between the paper's two sets), the
+    force-proxy, other-reading and other-Sec.-3-reading verdicts where there are any, and whether it
+    holds by construction."""
+    def join(d, eff=None):
+        eff = eff or {}
+        return ", ".join(f"{k}: {x}" + (f" ({eff[k]:+.2f} %)" if eff.get(k) is not None else "") for k, x in d.items())
+
+    v = join(c["verdict"], c.get("effect_percent"))
     if c.get("force_verdict"):
-        v += f" (force counterpart: {join(c['force_verdict'])})"
+        v += f" (force counterpart: {join(c['force_verdict'], c.get('force_effect_percent'))})"
     if c.get("verdict_other_reading_of_44"):
-        v += f" (other sign reading of (44): {join(c['verdict_other_reading_of_44'])})"
+        v += f" (other sign reading of (44): {join(c['verdict_other_reading_of_44'], c.get('effect_other_reading_of_44'))})"
+    if c.get("readings"):
+        v += " (other Sec. 3 readings, derived: " + "; ".join(
+            f"{k}: {r['verdict']}" + ("" if r["effect_percent"] is None else f" ({r['effect_percent']:+.2f} %)")
+            for k, r in c["readings"].items()) + ")"
+    if c.get("flat_tolerance_percent") is not None and "flat" in v:
+        v += f" [flat: within ±{c['flat_tolerance_percent']:g} %]"
+    if c.get("by_construction"):
+        v += " [by construction of (42)-(43)]"
     return v
 
 

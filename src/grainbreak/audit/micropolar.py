@@ -1,0 +1,224 @@
+"""Secs. 1 and 3 checked as mechanics (sympy): the facts the audit states about the micropolar
+relations, each computed here rather than typed.
+
+* (1): a rigid rotation gives zero strain; (7): with psi(eps - eps^p, kappa - kappa^p) it is
+  D = sigma_ij d eps^p_ij + mu_i d kappa^p_i;
+* (8)-(10) for a homogeneous field between neighbours 2R apart, with omega taken the fraction s of the
+  way from the centre of b to that of a (`homogeneous_contact`); the factor 1 - 2s of the kappa term of
+  (9); a constant eps with a nonzero kappa is not compatible in 2-D;
+* (11)-(12) for a general contact density Phi (harmonics up to order 4): the coupling terms a
+  non-centrosymmetric Phi adds;
+* disc 3's own fabric (its four contact normals), the areal strain of the element, the centre spacing
+  behind the gauge of (45), the sign of f^L in (50).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model import contact as cl
+from ..model.geometry import CONTACTS, DISC_CENTRES
+from ..symbolic.derivation import exact_normal
+from ..symbolic.symbols import S
+from .indices import THC, X1, X2, ctx_sec3
+
+__all__ = ["E3", "rigid_rotation", "dissipation_7", "homogeneous_contact", "kappa_factor", "compatibility",
+           "ring_integral", "phi_coupling", "disc3_fabric", "isotropic_fabric", "areal_strain", "gauge_spacing", "fl_sign"]
+
+E3 = {(1, 2): 1, (2, 1): -1, (1, 1): 0, (2, 2): 0}
+IJ = ((1, 1), (1, 2), (2, 1), (2, 2))
+
+
+def _eps():
+    return {ij: sp.Symbol(f"eps{ij[0]}{ij[1]}", real=True) for ij in IJ}
+
+
+def rigid_rotation():
+    """(1)-(2) for u = omega e3 x x with a uniform omega: {(i, j): eps_ij}, kappa, and eps_12 with the
+    other sign of e_ij3 (what (1) would give if its e_ij3 had the opposite sign)."""
+    w = sp.Symbol("omega0", real=True)
+    u = (-w * X2, w * X1)
+    x = (X1, X2)
+    eps = {(i, j): sp.simplify(sp.diff(u[i - 1], x[j - 1]) + E3[i, j] * w) for i, j in IJ}
+    other = sp.simplify(sp.diff(u[0], X2) - E3[1, 2] * w)
+    return eps, (sp.diff(w, X1), sp.diff(w, X2)), other
+
+
+def dissipation_7():
+    """(7) with psi depending on eps, kappa only through eps - eps^p, kappa - kappa^p (any function):
+    D - (sigma_ij d eps^p_ij + mu_i d kappa^p_i), which must be 0, and D itself."""
+    eps, ep = _eps(), {ij: sp.Symbol(f"eps_p{ij[0]}{ij[1]}", real=True) for ij in IJ}
+    kap = {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
+    kp = {i: sp.Symbol(f"kappa_p{i}", real=True) for i in (1, 2)}
+    de = {ij: sp.Symbol(f"d_eps_p{ij[0]}{ij[1]}", real=True) for ij in IJ}
+    dk = {i: sp.Symbol(f"d_kappa_p{i}", real=True) for i in (1, 2)}
+    psi = sp.Function("psi")(*[eps[ij] - ep[ij] for ij in IJ], *[kap[i] - kp[i] for i in (1, 2)])
+    D = -(sum(sp.diff(psi, ep[ij]) * de[ij] for ij in IJ) + sum(sp.diff(psi, kp[i]) * dk[i] for i in (1, 2)))
+    work = sum(sp.diff(psi, eps[ij]) * de[ij] for ij in IJ) + sum(sp.diff(psi, kap[i]) * dk[i] for i in (1, 2))
+    return sp.simplify(D - work), D
+
+
+def homogeneous_contact(n, s=0, eps_plastic=None, kappa_plastic=None):
+    """(8)-(10) from (19)-(22): disc a at x_b + 2R n, a homogeneous gradient g = eps - e3 omega with omega
+    taken the fraction s of the way from the centre of b to that of a, curvature kappa (omega_a =
+    omega_b + 2R kappa.n).  Returns (du_en, du_et, dw_e) in eps_ij and kappa_i (omega_b = omega), with the
+    elastic parts eps - eps_plastic, kappa - kappa_plastic where plastic names are given."""
+    R = S("R")
+    omega = sp.Symbol("omega", real=True)
+    eps = _eps()
+    kap = {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
+    w_at = omega + s * sum(kap[i] * 2 * R * n[i - 1] for i in (1, 2))
+    g = {(i, j): eps[i, j] - E3[i, j] * w_at for i, j in IJ}
+    ua = tuple(sum(g[i, j] * 2 * R * n[j - 1] for j in (1, 2)) for i in (1, 2))
+    wa = omega + sum(kap[i] * 2 * R * n[i - 1] for i in (1, 2))
+    du_n, du_s = cl.normal_shear(ua, (0, 0), wa, omega, n, R)
+    out = [sp.expand(du_n), sp.expand(du_s), sp.expand(cl.relative_rotation(wa, omega))]
+    sub = {}
+    if eps_plastic:
+        sub.update({eps[ij]: eps[ij] - sp.Symbol(f"{eps_plastic}{ij[0]}{ij[1]}", real=True) for ij in IJ})
+    if kappa_plastic:
+        sub.update({kap[i]: kap[i] - sp.Symbol(f"{kappa_plastic}{i}", real=True) for i in kap})
+    return [sp.expand(e.xreplace(sub)) for e in out]
+
+
+def kappa_factor():
+    """(s, factor): the kappa term of (9) is factor * 2 R^2 kappa.n when omega is taken the fraction s of
+    the way from b to a (exact in s)."""
+    s = sp.Symbol("s", real=True)
+    n = ctx_sec3()["n"]
+    du_s = homogeneous_contact(n, s)[1]
+    kap = sum(sp.Symbol(f"kappa{i}", real=True) * n[i - 1] for i in (1, 2))
+    kterm = sum(sp.diff(du_s, sp.Symbol(f"kappa{i}", real=True)) * sp.Symbol(f"kappa{i}", real=True) for i in (1, 2))
+    return s, sp.factor(sp.simplify(kterm / (2 * S("R") ** 2 * kap)))
+
+
+def compatibility():
+    """The kappa for which eps_ij = u_i,j + e_ij3 omega can be constant with omega = omega0 + kappa.x:
+    u_i,jk = u_i,kj needs e_ij3 kappa_k = e_ik3 kappa_j; returns sympy's solution."""
+    kap = {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
+    conds = {-E3[i, j] * kap[k] + E3[i, k] * kap[j] for i in (1, 2) for j in (1, 2) for k in (1, 2)} - {0}
+    return sp.solve(sorted(conds, key=str), [kap[1], kap[2]], dict=True)
+
+
+def _ring_monomial(p, q):
+    """int_0^{2 pi} sin^p cos^q d theta (0 unless p and q are both even)."""
+    if p % 2 or q % 2:
+        return sp.Integer(0)
+    return 2 * sp.gamma(sp.Rational(p + 1, 2)) * sp.gamma(sp.Rational(q + 1, 2)) / sp.gamma(sp.Rational(p + q + 2, 2))
+
+
+def ring_integral(expr):
+    """int_0^{2 pi} expr d theta_c for a polynomial in sin, cos of multiples of theta_c: exact, term by
+    term (sin^p cos^q integrated in closed form)."""
+    sn, cs = sp.symbols("_sin _cos")
+    e = sp.expand(sp.expand_trig(expr)).xreplace({sp.sin(THC): sn, sp.cos(THC): cs})
+    poly = sp.Poly(e, sn, cs)
+    return sp.expand(sum(coef * _ring_monomial(p, q) for (p, q), coef in poly.terms()))
+
+
+def _linear_parts(expr, variables):
+    """{v: coefficient} of an expression linear in `variables` (trigonometric coefficients)."""
+    return {v: sp.expand(expr).coeff(v) for v in variables}
+
+
+def phi_coupling(order=4):
+    """(11)-(12) for Phi = N/(2 pi) [1 + sum_k (a_k cos k th + b_k sin k th)], k <= order: the stress and
+    couple stress from psi = (1/2V) int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 minus the printed
+    forms (11), (12) with the same Phi.  Returns {'sigma': {(i, j): diff}, 'mu': {(i,): diff}, 'harmonics':
+    (a, b), 'coupling_ok': whether diff = (2R^3 kt/V)(kappa - kappa^p)_k int t_i n_j n_k Phi (resp. for mu)}.
+    psi is quadratic, so sigma_ij = (1/2V) int Phi [kn du_en d du_en / d eps_ij + kt du_et d du_et / d eps_ij],
+    integrated coefficient by coefficient (each a short trigonometric polynomial times one harmonic)."""
+    n, t = ctx_sec3()["n"], ctx_sec3()["t"]
+    R, V, N, kn, kt, kr = (S(k) for k in ("R", "V", "N", "kn", "kt", "kr"))
+    a = sp.symbols(f"a1:{order + 1}", real=True)
+    b = sp.symbols(f"b1:{order + 1}", real=True)
+    harmonics = [(sp.Integer(1), sp.Integer(1))] + [(a[k - 1], sp.cos(k * THC)) for k in range(1, order + 1)] + \
+        [(b[k - 1], sp.sin(k * THC)) for k in range(1, order + 1)]
+
+    def phi_int(f):  # int Phi f d theta for a trigonometric polynomial f
+        return N / (2 * sp.pi) * sum(w * ring_integral(sp.expand(f * h)) for w, h in harmonics)
+
+    omega = sp.Symbol("omega", real=True)
+    du_n = homogeneous_contact(n, 0, "eps_pn", "kappa_p")[0].subs(omega, 0)
+    du_s, dw = (e.subs(omega, 0) for e in homogeneous_contact(n, 0, "eps_pt", "kappa_p")[1:])
+    eps, kap = _eps(), {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
+    ee = {ij: eps[ij] - sp.Symbol(f"eps_pn{ij[0]}{ij[1]}", real=True) for ij in IJ}
+    et = {ij: eps[ij] - sp.Symbol(f"eps_pt{ij[0]}{ij[1]}", real=True) for ij in IJ}
+    ke = {i: kap[i] - sp.Symbol(f"kappa_p{i}", real=True) for i in (1, 2)}
+    springs = ((kn, du_n), (kt, du_s), (kr * R**2, dw))
+    allvars = sorted(set().union(*(e.free_symbols for _, e in springs)) - {R, THC}, key=str)
+    parts = [(k, _linear_parts(e, allvars)) for k, e in springs]
+
+    def conjugate(x):  # d psi / d x, x = eps_ij or kappa_i
+        return sum(k * sum(var * phi_int(sp.expand(cf * lin[x])) for var, cf in lin.items() if cf != 0)
+                   for k, lin in parts if lin.get(x, 0) != 0) / (2 * V)
+
+    ni, ti = (lambda k: n[k - 1]), (lambda k: t[k - 1])
+    out = {"sigma": {}, "mu": {}, "harmonics": (a, b)}
+    ok = True
+    for i, j in IJ:
+        printed = 2 * R**2 / V * sum(kn * ee[k, l] * phi_int(ni(i) * ni(j) * ni(k) * ni(l))
+                                     + kt * et[k, l] * phi_int(ti(i) * ni(j) * ti(k) * ni(l)) for k, l in IJ)
+        diff = sp.expand(conjugate(eps[i, j]) - printed)
+        want = 2 * R**3 * kt / V * sum(ke[k] * phi_int(ti(i) * ni(j) * ni(k)) for k in (1, 2))
+        ok &= sp.expand(diff - want) == 0
+        out["sigma"][i, j] = diff
+    for i in (1, 2):
+        printed = 2 * R**4 / V * (kt + kr) * sum(ke[j] * phi_int(ni(i) * ni(j)) for j in (1, 2))
+        diff = sp.expand(conjugate(kap[i]) - printed)
+        want = 2 * R**3 * kt / V * sum(et[k, l] * phi_int(ti(k) * ni(l) * ni(i)) for k, l in IJ)
+        ok &= sp.expand(diff - want) == 0
+        out["mu"][(i,)] = diff
+    out["coupling_ok"] = bool(ok)
+    return out
+
+
+def disc3_fabric():
+    """Disc 3's own contact normals (from its centre towards 4, 2, 1, 5; exact): the fabric tensor
+    F_ij = (1/N) sum n_i n_j and the third moment T_ijk = (1/N) sum n_i n_j n_k (zero for a
+    centrosymmetric Phi), as sympy matrices / dict."""
+    normals = []
+    for c in CONTACTS:
+        if 3 in (c.a, c.b):
+            nx, ny = exact_normal(c)
+            normals.append((nx, ny) if c.b == 3 else (-nx, -ny))
+    N = len(normals)
+    F = sp.Matrix(2, 2, lambda i, j: sp.nsimplify(sum(n[i] * n[j] for n in normals) / N))
+    T = {(i, j, k): sp.nsimplify(sum(n[i] * n[j] * n[k] for n in normals) / N)
+         for i in range(2) for j in range(2) for k in range(2)}
+    return normals, F, T
+
+
+def isotropic_fabric():
+    """(1/N) int n_i n_j Phi dn for Phi = N/(2 pi)."""
+    n = ctx_sec3()["n"]
+    return sp.Matrix(2, 2, lambda i, j: ring_integral(n[i] * n[j]) / (2 * sp.pi))
+
+
+def areal_strain():
+    """dA/A - 1 of the element for principal strains e1, e2 (det(I + eps) - 1) and its first order."""
+    e1, e2 = sp.symbols("eps1 eps2", real=True)
+    full = sp.expand(sp.Matrix([[1 + e1, 0], [0, 1 + e2]]).det() - 1)
+    return full, sum(full.coeff(e, 1).subs({e1: 0, e2: 0}) * e for e in (e1, e2))
+
+
+def gauge_spacing():
+    """(vertical centre spacing of discs 3 and 4, horizontal spacing of 3 and 2, 2R / the former):
+    exact, from the reference centres of grainbreak.model.geometry (x = a R, y = b sqrt(3) R)."""
+    R = S("R")
+    (x3, y3), (x4, y4), (x2, _) = DISC_CENTRES[3], DISC_CENTRES[4], DISC_CENTRES[2]
+    dy = sp.sqrt(3) * R * (y4 - y3)
+    return dy, R * (x2 - x3), sp.nsimplify(2 * R / dy)
+
+
+def fl_sign():
+    """(50) from (47) at theta = pi/2 (du_en = 2R (eps1 - eps1^pn)), solved for eps1^pn with the
+    separation-positive elastic displacement of 5-3 (du_en = f/k) and with (18)'s F^L = k^L (du)^L,
+    (du)^L = -du_en (grainbreak.model.contact.lateral_compression): (with f, with F^L)."""
+    e1, e1p, R, kL = S("eps1"), S("eps1_pn"), S("R"), S("kL")
+    f, FL = sp.symbols("f F_L", real=True)
+    du = sp.Symbol("du_en", real=True)
+    sol = sp.solve(sp.Eq(du, 2 * R * (e1 - e1p)), e1p)[0]
+    with_f = sp.expand(sol.subs(du, f / kL))
+    with_FL = sp.expand(sol.subs(du, sp.solve(sp.Eq(FL, kL * cl.lateral_compression(du)), du)[0]))
+    return with_f, with_FL
