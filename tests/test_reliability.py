@@ -89,10 +89,12 @@ def test_two_clean_builds_are_byte_identical(clean_build, second_build):
 
 # --- interrupted builds ------------------------------------------------------------------------
 
-#: where to kill: the start of a job of this rule (None: a time after the start), then a delay.
+#: where to kill: the start of a job of this rule (None: the first job; "@path": the moment that output
+#: exists, while its job still runs -- outputs are written atomically, so only a job that is killed after
+#: writing one of several outputs leaves one on disk), then a delay.
 KILL_POINTS = [
     (None, 0.3),               # just after the first job started
-    ("derive", 2.0),           # inside the sympy derivation (the first, longest job)
+    ("@results/derivation/derivation.json", 0.0),  # inside the derivation, its first output just written
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # a job with a process pool of its own
     ("notebook", 1.5),         # a job with a Jupyter kernel
@@ -129,7 +131,11 @@ class Run:
             if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
                 return False
             time.sleep(0.02)
-        while rule is not None and not self.started(rule):
+        while rule is not None and rule.startswith("@") and not (self.cwd / rule[1:]).exists():
+            if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
+                return False
+            time.sleep(0.005)
+        while rule is not None and not rule.startswith("@") and not self.started(rule):
             if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
                 return False
             time.sleep(0.05)

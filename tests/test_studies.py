@@ -59,3 +59,17 @@ def test_a_point_reproduces_the_closed_form(cfg):
     ref = closedform.breakage(artefacts.derived_module(), params.resolve(cfg, "fig5", {"beta": 0.6}),
                               params.resolve_choices(cfg))
     assert row["Delta_b"] == ref.Delta_b and row["criterion"] == ref.criterion
+
+
+def test_a_point_where_the_solver_fails_is_reported_not_crashed(cfg, monkeypatch):
+    """Numerical trouble at one point of a sweep: that point's status says so, the sweep goes on."""
+    from grainbreak.core.errors import SolverError
+
+    def fail(*a, **k):
+        raise SolverError(3, "4-3", "Newton did not converge (planted)")
+
+    monkeypatch.setattr(studies, "solve_events", fail)
+    st = check_study("s", {"base": "fig5", "vary": {"beta": [0.6]}, "route": "events"}, cfg)
+    row, curve = studies.evaluate_point(cfg, st, {"beta": 0.6}, artefacts.derived_module())
+    assert row["status"].startswith("numerical trouble: step 3") and row["Delta_b"] is None and curve is None
+    assert list(row)[-2:] == ["rel_drop", "criterion_code"]

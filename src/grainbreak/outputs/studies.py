@@ -14,6 +14,7 @@ import itertools
 import math
 import re
 
+from ..core.errors import NumericalError
 from ..model.choices import CHOICES, PLOTS, ROUTES
 from ..model.homogenization import along_curve, closed_form_path
 from ..model.parameters import resolve, resolve_choices
@@ -64,11 +65,16 @@ def evaluate_point(cfg, study, point, derived_mod):
     else:
         dmax = study["dmax_over_delta_b"] * (cf.Delta_b or 1e-5)
         rot = cfg["solver"]["rotations"]
-        if study["route"] == "events":
-            path = solve_events(p, dmax=dmax, rotations=rot, broken_tension=choices["broken_contact_tension"])
-        else:
-            path = solve(p, dmax=dmax, steps=study["steps"], rotations=rot,
-                         broken_tension=choices["broken_contact_tension"])
+        try:
+            if study["route"] == "events":
+                path = solve_events(p, dmax=dmax, rotations=rot, broken_tension=choices["broken_contact_tension"])
+            else:
+                path = solve(p, dmax=dmax, steps=study["steps"], rotations=rot,
+                             broken_tension=choices["broken_contact_tension"])
+        except NumericalError as exc:  # reported as such in the point's status, the sweep goes on
+            row.update({"status": f"numerical trouble: {exc}", "Delta_b": None, "F_b": None, "F_after": None,
+                        "criterion": None, "theta_b": None, "rel_drop": None, "criterion_code": -1})
+            return row, None
         b = path.breakage or {}
         res = {"Delta_b": b.get("Delta_b"), "F_b": b.get("F_b"), "F_after": b.get("F_after"),
                "criterion": b.get("criterion"), "theta_b": None}
