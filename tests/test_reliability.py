@@ -14,6 +14,7 @@ Both take a full build each (~30 s on 2 cores).
 from __future__ import annotations
 
 import base64
+import fnmatch
 import json
 import os
 import signal
@@ -55,12 +56,16 @@ def test_manifest_lists_every_file(clean_build):
         assert entry["sha256"] == files[rel], rel
         assert entry["bytes"] == (results / rel).stat().st_size
     for rel, entry in man["not_reproducible"].items():
-        assert entry == {"reproducible": False, "why": manifest.NOT_REPRODUCIBLE[rel]}
+        assert entry == {"reproducible": False, "why": manifest.exception_reason(rel)}
         assert "sha256" not in entry
-    # the named exceptions are the timing files, and the build makes all of them but those of a script
-    # (pipeline.json) and of the optional target crosscheck (lammps.json)
+    # the named exceptions (names or patterns) are the timing files, and the build makes all of them but
+    # those of a script (pipeline.json) and of the optional target crosscheck (lammps.json)
     optional = {"benchmarks/pipeline.json", "crosscheck/lammps.json"}
-    assert set(man["not_reproducible"]) == set(manifest.NOT_REPRODUCIBLE) - optional
+    made = {p for p in manifest.NOT_REPRODUCIBLE if any(fnmatch.fnmatchcase(rel, p) for rel in man["not_reproducible"])}
+    assert made == set(manifest.NOT_REPRODUCIBLE) - optional
+    # the study jobs' usage records (time, memory): one per chunk and one per merge, timings
+    assert {"benchmarks/studies/alpha_beta_map/chunk_0.json", "benchmarks/studies/alpha_beta_map/chunk_1.json",
+            "benchmarks/studies/alpha_beta_map/merge.json"} <= set(man["not_reproducible"])
     # the report and the notebook show no timings (they live in their own files)
     for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
         text = (results / rel).read_text()

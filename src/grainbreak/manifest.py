@@ -22,6 +22,7 @@ NOT_REPRODUCIBLE = {
     "benchmarks/work_precision.pdf": "timings (run time on the x axis)",
     "benchmarks/work_precision.png": "timings (run time on the x axis)",
     "benchmarks/stress_test_timing.json": "timing (run time of the 50-digit reference)",
+    "benchmarks/studies/*": "timings (wall/CPU time, memory of each study chunk and merge job; the scale example report)",
     "benchmarks/pipeline.json": "timings of workflow/scripts/bench_pipeline.py (not a rule; only if it was run)",
     "crosscheck/lammps.json": "wall times of LAMMPS and the solver, speed ratio (the optional target crosscheck; "
                               "the rest of the record is reproducible)",

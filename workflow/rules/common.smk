@@ -45,10 +45,14 @@ except ParamError as exc:
     refuse("configuration", exc)
 
 PAPER = "paper"
-try:  # the transcription: every file parses (restricted parser, no eval), before any job
-    validate_paper(PAPER)
-except TranscriptionError as exc:
-    refuse("transcription", exc)
+# The transcription: every file parses (restricted parser, no eval), before any job.  Checked by the
+# main Snakemake process only: a cluster job's own Snakemake (SLURM profile: two per job) re-reads the
+# workflow of a run that has passed this check, and skipping it there saves ~1 s per job and level.
+if workflow.is_main_process:
+    try:
+        validate_paper(PAPER)
+    except TranscriptionError as exc:
+        refuse("transcription", exc)
 validate(config, "../schemas/config.schema.yaml")
 
 SRC = "src/grainbreak"

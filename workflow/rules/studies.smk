@@ -15,6 +15,9 @@ rule study_chunk:
         ),
     output:
         "results/studies/{study}/chunks/{chunk}.json",
+        # the job's own wall time, CPU time and peak memory (getrusage): what a cluster job of this
+        # size needs (a timing file, named exception of the manifest)
+        usage="results/benchmarks/studies/{study}/chunk_{chunk}.json",
     log:
         "results/logs/studies/{study}_{chunk}.log",
     wildcard_constraints:
@@ -53,6 +56,8 @@ rule study_merge:
         summary="results/studies/{study}/summary.json",
         pdf="results/studies/{study}/figure.pdf",
         png="results/studies/{study}/figure.png",
+        # the merge is the serial part of a chunked study: its time and memory (timing file)
+        usage="results/benchmarks/studies/{study}/merge.json",
     log:
         "results/logs/studies/{study}_merge.log",
     conda:
