@@ -95,7 +95,7 @@ def test_two_clean_builds_are_byte_identical(clean_build, second_build):
 
 #: where to kill: the start of a job of this rule (None: a time after the start), then a delay.
 KILL_POINTS = [
-    (None, 2.0),               # while the DAG is built / the first job starts
+    (None, 2.0),               # 2 s after the build has locked the working directory (first jobs start)
     ("derive", 2.0),           # inside the sympy derivation (the first, longest job)
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # a job with a process pool of its own
@@ -108,6 +108,7 @@ class Run:
     """`snakemake ARGS` in its own process group, its output collected line by line."""
 
     def __init__(self, cwd: Path, *args):
+        self.cwd = cwd
         self.lines: list[str] = []
         self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -123,13 +124,19 @@ class Run:
     def started(self, rule) -> bool:
         return any(line.strip() in (f"rule {rule}:", f"localrule {rule}:") for line in list(self.lines))
 
-    def kill_at(self, rule, delay, timeout=120.0) -> bool:
+    def kill_at(self, rule, delay, timeout=600.0) -> bool:
         """SIGKILL the process group `delay` s after a job of `rule` started (or after the start).
         False if the build ended first."""
         while rule is not None and not self.started(rule):
             if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
                 return False
             time.sleep(0.05)
+        # the start: counted from when the build holds its lock (a loaded machine can take more than
+        # the delay just to import Snakemake; killed before locking, nothing is left to refuse)
+        while rule is None and not any((self.cwd / ".snakemake" / "locks").glob("*")):
+            if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
+                return False
+            time.sleep(0.02)
         end = time.monotonic() + delay
         while time.monotonic() < end:
             if self.proc.poll() is not None:

@@ -256,7 +256,7 @@ def unlink_client_conf(st: State):
 
 def running_pid(st: State, daemon: str):
     """The recorded PID of `daemon` if that process is alive and is ours (its command line names our
-    state directory); otherwise None, and a stale PID file is removed."""
+    slurm.conf, or munged our socket); otherwise None, and a stale PID file is removed."""
     f = st.pidfile(daemon)
     if not f.exists():
         return None
@@ -266,7 +266,8 @@ def running_pid(st: State, daemon: str):
         pid = None
     if pid:
         args = cmdline(pid)
-        if args and Path(args[0]).name == daemon and any(str(st.root) in a for a in args):
+        mark = f"--socket={st.munge_socket}" if daemon == "munged" else str(st.conf)
+        if args and Path(args[0]).name == daemon and mark in args:
             return pid
     f.unlink(missing_ok=True)
     return None
