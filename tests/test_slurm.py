@@ -166,7 +166,7 @@ def slurm_build(cluster, tmp_path_factory):
     overlay = write_overlay(work)
     t0 = time.monotonic()
     build = Build(work, cluster["env"], "--workflow-profile", "workflow/profiles/slurm", "--configfile", str(overlay),
-                  "--slurm-keep-successful-logs", "--slurm-init-seconds-before-status-checks", "2")
+                  "--slurm-keep-successful-logs")  # the profile as it is, but keep every job's SLURM log
     cancelled: dict = {}
     canceller = threading.Thread(target=cancel_one_running_chunk, args=(cluster["env"], work, build, cancelled),
                                  daemon=True)

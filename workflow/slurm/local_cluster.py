@@ -494,6 +494,9 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("local_cluster: interrupted\n")
         return 130
+    except BrokenPipeError:  # output piped into e.g. `head`, which has stopped reading
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":
