@@ -14,6 +14,7 @@ Both take a full build each (~30 s on 2 cores).
 from __future__ import annotations
 
 import base64
+import fnmatch
 import json
 import os
 import re
@@ -56,12 +57,16 @@ def test_manifest_lists_every_file(clean_build):
         assert entry["sha256"] == files[rel], rel
         assert entry["bytes"] == (results / rel).stat().st_size
     for rel, entry in man["not_reproducible"].items():
-        assert entry == {"reproducible": False, "why": manifest.NOT_REPRODUCIBLE[rel]}
+        assert entry == {"reproducible": False, "why": manifest.exception_reason(rel)}
         assert "sha256" not in entry
-    # the named exceptions are the timing files, and the build makes all of them but those of a script
-    # (pipeline.json) and of the optional target crosscheck (lammps.json)
+    # the named exceptions (names or patterns) are the timing files, and the build makes all of them but
+    # those of a script (pipeline.json) and of the optional target crosscheck (lammps.json)
     optional = {"benchmarks/pipeline.json", "crosscheck/lammps.json"}
-    assert set(man["not_reproducible"]) == set(manifest.NOT_REPRODUCIBLE) - optional
+    made = {p for p in manifest.NOT_REPRODUCIBLE if any(fnmatch.fnmatchcase(rel, p) for rel in man["not_reproducible"])}
+    assert made == set(manifest.NOT_REPRODUCIBLE) - optional
+    # the study jobs' usage records (time, memory): one per chunk and one per merge, timings
+    assert {"benchmarks/studies/alpha_beta_map/chunk_0.json", "benchmarks/studies/alpha_beta_map/chunk_1.json",
+            "benchmarks/studies/alpha_beta_map/merge.json"} <= set(man["not_reproducible"])
     # the report and the notebook show no timings (they live in their own files)
     for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
         text = (results / rel).read_text()
@@ -106,6 +111,7 @@ class Run:
     """`snakemake ARGS` in its own process group, its output collected line by line."""
 
     def __init__(self, cwd: Path, *args):
+        self.cwd = cwd
         self.lines: list[str] = []
         self.cwd = cwd
         self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
@@ -122,7 +128,7 @@ class Run:
     def started(self, rule) -> bool:
         return any(line.strip() in (f"rule {rule}:", f"localrule {rule}:") for line in list(self.lines))
 
-    def kill_at(self, rule, delay, timeout=120.0) -> bool:
+    def kill_at(self, rule, delay, timeout=600.0) -> bool:
         """SIGKILL the process group `delay` s after a job of `rule` started (or after the start).
         False if the build ended first.  rule None: `delay` s after the first job started (a fixed time
         after the start would depend on the machine's load: killed before the build takes its lock,
@@ -139,6 +145,12 @@ class Run:
             if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
                 return False
             time.sleep(0.05)
+        # the start: counted from when the build holds its lock (a loaded machine can take more than
+        # the delay just to import Snakemake; killed before locking, nothing is left to refuse)
+        while rule is None and not any((self.cwd / ".snakemake" / "locks").glob("*")):
+            if self.proc.poll() is not None or time.monotonic() - self.t0 > timeout:
+                return False
+            time.sleep(0.02)
         end = time.monotonic() + delay
         while time.monotonic() < end:
             if self.proc.poll() is not None:

@@ -53,11 +53,15 @@ except GrainbreakError as exc:
     refuse(exc)
 
 PAPER = "paper"
-try:  # the transcription: every file parses (restricted parser, no eval), before any job
-    validate_paper(PAPER)
-    load_claims(PAPER)
-except GrainbreakError as exc:
-    refuse(exc)
+# The transcription: every file parses (restricted parser, no eval), before any job.  Checked by the
+# main Snakemake process only: a cluster job's own Snakemake (SLURM profile: two per job) re-reads the
+# workflow of a run that has passed this check, and skipping it there saves ~1 s per job and level.
+if workflow.is_main_process:
+    try:
+        validate_paper(PAPER)
+        load_claims(PAPER)
+    except GrainbreakError as exc:
+        refuse(exc)
 
 
 def code(script):

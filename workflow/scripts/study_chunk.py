@@ -1,9 +1,11 @@
 """Rule study_chunk: evaluate one chunk of a parameter study (no sympy)."""
 import sys
+import time
 
+T0 = time.perf_counter()  # for the job's usage record (output usage, at the end)
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import start, usage
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -19,3 +21,5 @@ for point in studies.chunk(study, int(snakemake.wildcards.chunk)):
     rows.append(row)
     curves.append(curve)
 write_json(snakemake.output[0], {"rows": rows, "curves": curves}, default=float)
+# this job's time and peak memory (results/benchmarks/studies/: a timing file, not reproducible)
+write_json(snakemake.output.usage, usage(T0, points=len(rows)))

@@ -1,9 +1,11 @@
 """Rule study_merge: a study's chunks -> data.csv, summary.json, figure.{pdf,png}."""
 import sys
+import time
 
+T0 = time.perf_counter()  # for the job's usage record (output usage, at the end)
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import start, usage
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -31,3 +33,5 @@ else:  # a study of one chunk: evaluate it here
 write_csv(snakemake.output.csv, rows)
 write_json(snakemake.output.summary, studies.summarize(name, study, rows), default=float)
 plot_study(name, study, rows, curves, snakemake.output.pdf, snakemake.output.png)
+# this job's time and peak memory (results/benchmarks/studies/: a timing file, not reproducible)
+write_json(snakemake.output.usage, usage(T0, points=len(rows)))

@@ -13,9 +13,12 @@ from __future__ import annotations
 import atexit
 import json
 import os
+import resource
+import socket
 import sys
+import time
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "Recording"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "usage", "Recording"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
@@ -79,3 +82,11 @@ def start(snakemake) -> dict:
 
         atexit.register(dump)
     return cfg
+
+
+def usage(t0, **extra) -> dict:
+    """This job's wall time since t0 (time.perf_counter), CPU time and peak memory (getrusage of its one
+    process: exact, unlike Snakemake's sampled benchmark files), the host, and `extra` -- a timing record."""
+    ru = resource.getrusage(resource.RUSAGE_SELF)
+    return {**extra, "wall_s": round(time.perf_counter() - t0, 3), "cpu_s": round(ru.ru_utime + ru.ru_stime, 3),
+            "max_rss_mb": round(ru.ru_maxrss / 1024, 1), "host": socket.gethostname()}

@@ -27,6 +27,8 @@ TIMINGS = {
     "benchmarks/work_precision.pdf": ("timings (run time on the x axis)", False),
     "benchmarks/work_precision.png": ("timings (run time on the x axis)", True),
     "benchmarks/stress_test_timing.json": ("timing (run time of the 50-digit reference)", True),
+    "benchmarks/studies/*": ("timings (wall/CPU time, memory of each study chunk and merge job; the scale example "
+                             "report)", False),
     "benchmarks/pipeline.json": ("timings of workflow/scripts/bench_pipeline.py (not a rule; only if it was run)",
                                  False),
     "crosscheck/lammps.json": ("wall times of LAMMPS and the solver, speed ratio (the optional target crosscheck; "
