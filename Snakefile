@@ -3,7 +3,14 @@
 
 
 # config/config.yaml: read (yaml.safe_load) and validated in workflow/rules/common.smk; no `configfile:`
-# directive, whose loader would run the Python of a YTE template.
+# directive, whose loader would run the Python of a YTE template.  `snakemake --report
+# results/snakemake_report.zip` after a build: the figures, errata pages and studies marked report()
+# with the captions of workflow/rules/report.smk.
+
+
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/figures.smk"
@@ -13,6 +20,7 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
 include: "workflow/rules/crosscheck.smk"
+include: "workflow/rules/report.smk"
 include: "workflow/rules/manifest.smk"
 
 
@@ -27,5 +35,6 @@ rule all:
         rules.fig_work_precision.output,
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
+        rules.captions.output,
         rules.site.output,
         "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

@@ -45,18 +45,17 @@ parameter_sets:
 figures:
   fig5:
     parameter_set: fig5
-    # x-axis extent as a multiple of the larger breakage displacement of the two equation sets
+    # x-axis extent as a multiple of the largest breakage displacement of the closed forms and the solver
     delta_max_over_delta_b: 1.25
   fig6: # alpha varied (beta = 2, k2s = 5.25e4 N/m)
     parameter_sets: [fig6_alpha1.5, fig6_alpha3]
   fig7: # beta varied (alpha = 3, k2s = 5.25e4 N/m)
     parameter_sets: [fig7_beta0.6, fig7_beta2]
 
-# The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7.
+# The solver (mechanical route through breakage: the exact event-driven path) as Figs. 5-7 use it.
 solver:
   rotations: free # boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)
-  steps: 200
-  dmax_over_delta_b: 1.6 # final push as a multiple of the closed-form breakage displacement
+  dmax_over_delta_b: 1.6 # final push of Figs. 6, 7 as a multiple of the closed-form breakage displacement
 
 # Sec. 3 homogenization: what the paper leaves open in (44)-(56) (grainbreak.homogenization).
 sec3:
@@ -66,10 +65,11 @@ sec3:
   tangential_from: "4-3" # (54) (contact 4-3), (55) (contact 1-3) or their mean gives eps2^pt - eps1^pt
   eps1_sign: literal # (44) as printed, or expansion_positive (lateral expansion counted positive)
 
-# The optional cross-check against LAMMPS (`snakemake -j2 crosscheck`, `grainbreak crosscheck`):
-# docs/crosscheck.md gives the map of our parameters onto LAMMPS's.
+# Our DEM (LAMMPS): the base run of the Fig. 5 set is part of the default build (Fig. 5 draws it); the
+# cross-check at every paper set with the rate and scaling repeats is `snakemake -j2 crosscheck`;
+# `grainbreak crosscheck` runs one set (parameter_set). docs/crosscheck.md maps our parameters onto LAMMPS's.
 crosscheck:
-  parameter_set: fig5
+  parameter_set: fig5 # the set of `grainbreak crosscheck` (the workflow runs the sets of `figures`)
   dmax_over_delta_b: 1.6 # final push as a multiple of the solver's Delta_b
   loading_steps: 400000 # LAMMPS time steps from 0 to dmax (quasi-static: ~4500 shortest periods)
   checks: 400 # increments after which the paper's criteria are checked (and the state recorded)

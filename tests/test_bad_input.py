@@ -107,7 +107,8 @@ case("config-figure-range", "config", cfg_set("figures.fig5.delta_max_over_delta
      [F, "delta_max_over_delta_b = 0.5", "(1, 10]"])
 case("config-solver-rotations", "config", cfg_set("solver.rotations", "spinning"),
      [F, "solver.rotations", "free, locked"])
-case("config-solver-steps-zero", "config", cfg_set("solver.steps", 0), [F, "solver.steps = 0", "[1, 100000]"])
+case("config-solver-dmax-one", "config", cfg_set("solver.dmax_over_delta_b", 1.0),
+     [F, "solver.dmax_over_delta_b = 1.0", "(1, 10]"])
 case("config-sec3-cell-area", "config", cfg_set("sec3.cell_area", -1.0), [F, "sec3.cell_area", "> 0"])
 case("config-sec3-unknown", "config", cfg_set("sec3.foo", 1), [F, "sec3.foo", "allowed:"])
 case("config-benchmarks-n-zero", "config", cfg_set("benchmarks.stress_test_n", 0), [F, "stress_test_n = 0", ">= 1"])

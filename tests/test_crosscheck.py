@@ -20,6 +20,8 @@ from grainbreak.model import parameters as params
 from grainbreak.solve.incremental import solve
 from grainbreak.verify.lammps import compare as X
 from grainbreak.verify.lammps import engine as XE
+from grainbreak.verify.lammps import runs as XR
+from grainbreak.verify.lammps import sets as XS
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -35,9 +37,9 @@ def p(cfg, settings):
 
 
 @pytest.fixture(scope="module")
-def quick(p, settings):
+def quick(cfg, p, settings):
     """The whole comparison with few increments and no repeats (about half a second)."""
-    return X.crosscheck(p, dict(settings, **QUICK))
+    return XR.crosscheck(p, dict(settings, **QUICK), cfg["sec3"])
 
 
 def test_lammps_loads_without_environment_variables():
@@ -84,12 +86,15 @@ def test_quick_comparison_record_is_complete(quick, tmp_path):
     for k in ("mapping", "lammps_curve", "solver_curve", "wall_time_s", "speed_ratio", "choice_effects"):
         assert quick[k], k
     assert quick["wall_time_s"]["lammps"] > 0 and quick["wall_time_s"]["solver_fixed_step"] > 0
+    assert quick["cell_stress"]["points"]["before_breakage"]["dem"] < 0  # compression: sigma_yy < sigma_xx
     assert not quick["lateral_cap_reached_in_lammps"] and not quick["solver"]["lateral_cap_reached"]
     assert not quick["solver"]["base_contacts_in_tension"]
     json.dumps(quick, allow_nan=False)  # plain JSON, no NaN
     from grainbreak.outputs.plots import plot_crosscheck
 
-    plot_crosscheck(quick, tmp_path / "x.pdf", tmp_path / "x.png")
+    merged = XS.merge({"quick": quick}, {"quick": {}})
+    assert set(merged["table"][0]) == set(XS.TABLE_COLUMNS)
+    plot_crosscheck(merged, tmp_path / "x.pdf", tmp_path / "x.png")
     assert (tmp_path / "x.png").stat().st_size > 10000
 
 
@@ -157,3 +162,63 @@ def test_cli_quick(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "grainbreak.cli", "crosscheck", "--setting", "checks=x"],
                          capture_output=True, text=True, cwd=REPO)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "crosscheck.checks" in bad.stderr
+
+
+def test_cell_stress_from_lammps_matches_the_solvers_average_stress_at_small_push(cfg, p, settings):
+    """Disc 3's cell sum l (x) f from LAMMPS's per-atom virial (pair + bond terms) against the solver's
+    (1/V) sum f l on the same push: the same to the geometric order, small at a small push."""
+    from grainbreak.model import homogenization as H
+
+    d = 0.05 * X.dmax_for(p, 1.0)
+    run = XE.run_lammps(p, dmax=d, **dict(settings, loading_steps=20000, checks=20))
+    last = run["points"][-1]
+    curve = solve(p, dmax=last["Delta"], steps=1, **X.SOLVER_OPTIONS)
+    el = H.along_curve(curve, cfg["sec3"])[-1]
+    V = H.cell_area(cfg["sec3"], p["R"])
+    Sxx, Syy, Sxy = last["cell_sum_lf"]
+    sig = np.array(el["sigma_avg"])
+    assert Sxx / V == pytest.approx(sig[0, 0], rel=3e-3)
+    assert Syy / V == pytest.approx(sig[1, 1], rel=3e-3)
+    assert Sxy / V == pytest.approx(sig[1, 0], rel=3e-2, abs=1e-3 * abs(sig[1, 1]))  # S = sum l (x) f = sig^T
+    assert (Syy - Sxx) / (2 * V) == pytest.approx(el["sigma_d_avg"], rel=3e-3)
+
+
+def test_base_run_is_reproducible_bytes_and_its_timing_apart(cfg, p, settings):
+    """The base run's record (results/dem/<set>.json) is the same bytes run after run; the wall
+    times live in the timing record only."""
+    from grainbreak.core.jsonio import dumps
+
+    s = dict(settings, **QUICK)
+    a, ta = XR.base_run(p, s, cfg["sec3"])
+    b, tb = XR.base_run(p, s, cfg["sec3"])
+    assert dumps(a) == dumps(b)
+    assert "wall" not in dumps(a) and "speed_ratio" not in a
+    assert ta["wall_time_s"]["lammps"] > 0 and set(ta) == {"wall_time_s", "speed_ratio"}
+    assert a["settings"] == XR.base_settings(s) and set(a["settings"]) == set(XR.BASE_SETTINGS)
+    cs = a["cell_stress"]["points"]
+    assert set(cs) >= {"before_breakage", "after_breakage"}
+    assert abs(cs["before_breakage"]["dem_vs_average"]) < 5e-3  # Fig. 5 set: geometric order
+
+
+def test_fig5_draws_the_dem_curve_and_states_its_differences(cfg, p, settings, tmp_path):
+    """Fig. 5 with our DEM: the caption gives LAMMPS - derived of Delta_b, F_b and F after."""
+    from grainbreak.model.parameters import resolve_choices
+    from grainbreak.outputs.figdata import fig5_data, fig5_dem_differences
+    from grainbreak.outputs.figures import fig5_caption, plot_fig5
+    from grainbreak.generated import cache
+
+    fig = cfg["figures"]["fig5"]
+    dem, _ = XR.base_run(params.resolve(cfg, fig["parameter_set"]), dict(settings, **QUICK), cfg["sec3"])
+    data = fig5_data(cache.derived_module(), cache.printed_module(), params.resolve(cfg, fig["parameter_set"]),
+                     resolve_choices(cfg), fig["delta_max_over_delta_b"], rotations=cfg["solver"]["rotations"])
+    d = fig5_dem_differences(data, dem)
+    lb, der = dem["lammps"]["breakage"], data["sets"]["derived"]["result"]
+    for q in ("Delta_b", "F_b", "F_after"):
+        assert d["derived"][q][1] == pytest.approx((lb[q] - der[q]) / der[q], rel=1e-12)
+        assert abs(d["solver"][q][1]) < 2e-3  # LAMMPS against the solver with its conventions
+    text = fig5_caption(data, dem)
+    assert "LAMMPS" in text and f"{100 * d['derived']['F_after'][1]:+.2f} %" in text
+    plot_fig5(data, dem, tmp_path / "f.pdf", tmp_path / "f.png")
+    first = (tmp_path / "f.png").read_bytes()
+    plot_fig5(data, dem, tmp_path / "f.pdf", tmp_path / "f.png")
+    assert (tmp_path / "f.png").read_bytes() == first  # byte-reproducible

@@ -151,3 +151,26 @@ def test_long_path_lateral_cap_and_slip_events(cfg, name, dmax, rotations):
     x = x[~at_b]
     Fe = np.where(x < Db, e.F_at(x, side="left"), e.F_at(x, side="right"))
     assert np.max(np.abs(Fe - c.F[~at_b])) <= 1e-10 * np.max(c.F)
+
+
+@pytest.mark.parametrize("name", SETS)
+@pytest.mark.parametrize("rotations", ROT)
+def test_contact_forces_at_the_event_points_are_the_solvers(cfg, name, rotations):
+    """EventPath.forces / broken: at every solver grid point the forces interpolated linearly inside
+    the event path's segment (modes fixed there, so affine in Delta) equal the incremental solver's."""
+    e, c = paths(pset(cfg, name), rotations)
+    assert e.forces.shape == (len(e.Delta_push), len(e.contacts), 3) and e.contacts == c.contacts
+    ib = int(np.flatnonzero(e.broken)[0])
+    assert not e.broken[:ib].any() and e.broken[ib:].all()
+    assert e.Delta_push[ib] == e.Delta_push[ib - 1] == e.breakage["Delta_b"]
+    scale = np.max(np.abs(c.forces))
+    Db = e.breakage["Delta_b"]
+    for x, f in zip(c.Delta_push, c.forces):
+        if abs(x - Db) <= 1e-12 * Db:
+            continue  # the breakage pair: roundoff decides the side (test_matches_incremental)
+        side = "left" if x < Db else "right"
+        j = int(np.clip(np.searchsorted(e.Delta_push, x, side=side), 1, len(e.Delta_push) - 1))
+        x0, x1 = e.Delta_push[j - 1], e.Delta_push[j]
+        w = (x - x0) / (x1 - x0) if x1 > x0 else 0.0
+        fe = e.forces[j - 1] + w * (e.forces[j] - e.forces[j - 1])
+        assert np.max(np.abs(fe - f)) <= 1e-10 * scale, (x, fe, f)

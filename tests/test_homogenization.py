@@ -95,3 +95,54 @@ def test_bad_sec3_choice(bad, key, cfg):
     raw = {**cfg, "sec3": {**cfg["sec3"], **bad}}
     with pytest.raises(config.ConfigError, match=key):
         config.validate_config(raw)
+
+
+@pytest.mark.parametrize("name", ["fig6_alpha3", "fig7_beta0.6"])
+def test_element_along_the_event_path_is_the_solvers(cfg, sec3, name):
+    """along_events: the Sec. 3 element from the event path's own state (exact at the events and, the
+    state being affine inside a segment, at the points between) equals along_curve of the incremental
+    solver at the same Delta: before and after breakage and at the end of the push."""
+    from grainbreak.solve import events
+
+    p = params.resolve(cfg, name)
+    Db = events.solve_events(p, dmax=1.0).breakage["Delta_b"]
+    e = events.solve_events(p, dmax=1.5 * Db)
+    c = solver.solve(p, dmax=1.5 * Db, steps=30)
+    pts, index = H.along_events(e, sec3, per_segment=3)
+    assert len(index) == len(e.Delta_push) and index == sorted(index) and index[-1] == len(pts) - 1
+    assert all(pts[i]["Delta"] == e.Delta_push[k] for k, i in enumerate(index))
+    ref = H.along_curve(c, sec3)
+    ib = int(next(k for k in range(len(e.broken)) if e.broken[k]))
+    pairs = [(index[ib - 1], c.breakage["index_before"]), (index[ib], c.breakage["index_after"]), (index[-1], -1)]
+    for i, j in pairs:
+        for q in ("eps1", "eps2", "eps_v", "sigma_d", "sigma_d_avg", "X_t"):
+            assert pts[i][q] == pytest.approx(ref[j][q], rel=1e-9, abs=1e-12 * max(1.0, abs(ref[0][q]))), (q, i, j)
+    # a point inside a segment: the solver's grid point there
+    k = next(k for k in range(1, len(c.Delta_push)) if 0.4 * Db < c.Delta_push[k] < 0.9 * Db)
+    seg = [i for i, pt in enumerate(pts) if pt["Delta"] < Db]
+    D = [pts[i]["Delta"] for i in seg]
+    import numpy as np
+
+    s_int = np.interp(c.Delta_push[k], D, [pts[i]["sigma_d"] for i in seg])
+    assert s_int == pytest.approx(ref[k]["sigma_d"], rel=1e-5)  # (56) is not linear along a segment: ~2e-5
+
+
+def test_figure_data_marks_every_breakage(cfg):
+    """results/data/fig6.json / fig7.json: each route's break_index points at the breakage, before and
+    after, at the breakage displacement of that route; the solver's curve is the exact event path."""
+    from grainbreak.outputs.figdata import sec3_data
+
+    d, pr = artefacts.derived_module(), artefacts.printed_module()
+    for fig in ("fig6", "fig7"):
+        data = sec3_data(cfg, fig, d, pr)
+        assert data["solver"]["route"] == "events"
+        for s in data["sets"].values():
+            for key in ("closed_derived", "closed_printed", "solver"):
+                r = s[key]
+                i, j = r["break_index"]
+                assert j == i + 1
+                Db = r["breakage"]["Delta_b"]
+                assert r["points"][i]["Delta"] == pytest.approx(Db, rel=1e-15)
+                assert r["points"][j]["Delta"] == pytest.approx(Db, rel=1e-15)
+                assert r["points"][i]["sigma_d"] != r["points"][j]["sigma_d"]  # the drop
+                assert all(a["Delta"] <= b["Delta"] for a, b in zip(r["points"], r["points"][1:]))

@@ -29,9 +29,10 @@ SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
 BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}
 SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
+CAPTION_JOB = {"captions"}  # the captions quote the figures' data and the errata counts
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
-ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
-            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | MANIFEST_JOB)
+ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "dem_run", "fig5", "check_claims", "all"} | ERRATA_JOBS
+            | SEC3_JOBS | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB)
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -138,8 +139,10 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
 
 
 @pytest.mark.parametrize("eq, expected", [
-    ("12", ERRATA_JOBS | SHOW_JOBS | MANIFEST_JOB),  # not used by any figure: only the check and the report (and its readers)
-    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | MANIFEST_JOB | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
+    # not used by any figure: only the check and the report (and its readers, the captions quote its counts)
+    ("12", ERRATA_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB),
+    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB
+     | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
     work, _ = built
@@ -178,7 +181,8 @@ def test_adding_a_study_runs_only_its_jobs(built):
                         "    chunks: 1\n")
         dry = snakemake(work, "-j2", "-n")
         assert dry.returncode == 0, dry.output[-3000:]
-        assert set(job_stats(dry.output)) - {"all"} == {"study_merge", "site", "manifest"}, job_stats(dry.output)
+        assert set(job_stats(dry.output)) - {"all"} == {"study_merge", "captions", "site", "manifest"}, \
+            job_stats(dry.output)
         assert "results/studies/my_beta_scan/figure.pdf" in dry.output
     finally:
         path.write_text(original)
@@ -232,17 +236,86 @@ def test_bad_config_rejected_before_any_job(built, mutate):
     assert tree_state(work / "results") == before, "results/ changed"
 
 
-def test_crosscheck_target_builds_only_the_crosscheck(built):
-    """`snakemake -j2 crosscheck` is optional (not in `all`) and builds JSON and figure only."""
+def test_crosscheck_target_runs_lammps_at_every_paper_set(built):
+    """`snakemake -j2 crosscheck` is optional (not in `all`): the DEM base run of every paper set (the
+    Fig. 5 set's is already there: `all` draws it in Fig. 5), its repeats, the record and the figure."""
+    from grainbreak.config.validate import load_config
+    from grainbreak.model.parameters import figure_sets
+
     work, r = built
     assert not (work / "results/crosscheck").exists()  # the default build leaves it out
+    sets = figure_sets(load_config(work / "config/config.yaml"))
     x = snakemake(work, "-j2", "crosscheck")
     assert x.returncode == 0, x.output[-5000:]
-    assert set(job_stats(x.output)) == {"crosscheck_lammps", "crosscheck_figure", "crosscheck"}, job_stats(x.output)
+    stats = job_stats(x.output)
+    assert stats == {"dem_run": len(sets) - 1, "crosscheck_repeats": len(sets), "crosscheck_lammps": 1,
+                     "crosscheck_figure": 1, "crosscheck": 1}, stats
     rec = json.loads((work / "results/crosscheck/lammps.json").read_text())
-    c = rec["comparison"]
-    assert c["breakage_both"] and abs(c["Delta_b_rel"]) < 1e-3 and abs(c["F_after_rel"]) < 2e-3
-    assert rec["speed_ratio"]["lammps_over_solver"] > 0
+    assert list(rec["sets"]) == sets and [row["set"] for row in rec["table"]] == sets
+    for name, s in rec["sets"].items():
+        c = s["comparison"]
+        assert c["breakage_both"] and s["rate_sensitivity"] and s["scaling"], name
+        assert set(s["cell_stress"]["points"]) >= {"before_breakage", "after_breakage"}, name
+        assert abs(s["rate_sensitivity"]["F_after_rel"]) < 1e-4, name  # quasi-static
+    fig5 = rec["sets"][sets[0]]["comparison"]
+    assert abs(fig5["Delta_b_rel"]) < 1e-3 and abs(fig5["F_after_rel"]) < 2e-3
+    # the β = 0.6 set: its base contacts slide before breakage (the solver's record says which)
+    assert any(s["solver"]["sliding_before_breakage"] for s in rec["sets"].values())
+    timing = json.loads((work / "results/crosscheck/lammps_timing.json").read_text())
+    assert set(timing["sets"]) == set(sets) and all(t["wall_time_s"]["lammps"] > 0 for t in timing["sets"].values())
+    assert "wall_time" not in (work / "results/crosscheck/lammps.json").read_text()
     assert (work / "results/crosscheck/lammps.png").read_bytes().startswith(b"\x89PNG")
     assert "Nothing to be done" in snakemake(work, "-j2", "-n", "crosscheck").output
     assert "Nothing to be done" in snakemake(work, "-j2", "-n").output  # `all` is not affected
+
+
+def test_snakemake_report_builds_and_lists_every_figure(built, tmp_path):
+    """`snakemake --report results/snakemake_report.zip`: every figure, the errata pages and every
+    study figure, each with its caption in words and the build's numbers."""
+    import zipfile
+
+    from grainbreak.config.validate import load_config
+
+    work, _ = built
+    out = work / "results/snakemake_report.zip"
+    r = snakemake(work, "--report", str(out))
+    try:
+        assert r.returncode == 0 and "Report created" in r.output, r.output[-3000:]
+        names = zipfile.ZipFile(out).namelist()
+        html = zipfile.ZipFile(out).read("snakemake_report/report.html").decode()
+    finally:
+        out.unlink(missing_ok=True)
+    files = [n.rsplit("/", 1)[-1] for n in names]
+    for f in ("fig5.png", "fig6.png", "fig7.png", "errata.html", "errata.md", "work_precision.png"):
+        assert f in files, (f, names)
+    studies = sorted(load_config(work / "config/config.yaml")["studies"])
+    assert files.count("figure.png") == len(studies)
+    fig5 = json.loads((work / "results/data/fig5.json").read_text())
+    db = fig5["sets"]["derived"]["result"]["Delta_b"] * 1e6
+    for needle in (f"{db:.4g} \\u00b5m", "Parameter study", "governs", "LAMMPS", "Figures", "Errata",
+                   "Parameter studies"):
+        assert needle in html, needle
+    for s in studies:
+        assert f"Parameter study {s}:" in html, s
+    assert "{%" not in html  # every caption rendered
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output  # the report changes no output
+
+
+def test_missing_lammps_fails_the_build_with_one_line(built, tmp_path):
+    """If LAMMPS cannot be imported, the DEM run of Fig. 5 fails with the one line of
+    grainbreak.core.errors.Unavailable (exit 4) -- no figure without its DEM curve, no traceback."""
+    work, _ = built
+    fake = tmp_path / "fake"
+    (fake / "lammps").mkdir(parents=True)
+    (fake / "lammps" / "__init__.py").write_text("raise ImportError('no LAMMPS here (a test)')\n")
+    fig5 = work / "results/figures/fig5.png"
+    before = fig5.read_bytes()
+    r = snakemake(work, "-j1", "--forcerun", "dem_run", "results/figures/fig5.png",
+                  env={"PYTHONPATH": os.pathsep.join([str(work / "src"), str(fake)])})
+    assert r.returncode != 0, r.output[-3000:]
+    lines = [ln for ln in r.output.splitlines() if ln.startswith("grainbreak: not available: LAMMPS cannot be loaded")]
+    assert len(lines) == 1 and "pip install -r environment.lock" in lines[0], r.output[-3000:]
+    assert "Traceback" not in r.output and "exit status 4" in r.output
+    assert fig5.read_bytes() == before  # Fig. 5 not redrawn without its DEM curve
+    fix = snakemake(work, "-j2")  # LAMMPS back: the build recovers
+    assert fix.returncode == 0, fix.output[-3000:]

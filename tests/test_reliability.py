@@ -14,6 +14,7 @@ Both take a full build each (~30 s on 2 cores).
 from __future__ import annotations
 
 import base64
+import fnmatch
 import json
 import os
 import signal
@@ -55,12 +56,15 @@ def test_manifest_lists_every_file(clean_build):
         assert entry["sha256"] == files[rel], rel
         assert entry["bytes"] == (results / rel).stat().st_size
     for rel, entry in man["not_reproducible"].items():
-        assert entry == {"reproducible": False, "why": manifest.NOT_REPRODUCIBLE[rel]}
+        assert entry == {"reproducible": False, "why": manifest.exception_reason(rel)}
         assert "sha256" not in entry
-    # the named exceptions are the timing files, and the build makes all of them but those of a script
-    # (pipeline.json) and of the optional target crosscheck (lammps.json)
-    optional = {"benchmarks/pipeline.json", "crosscheck/lammps.json"}
-    assert set(man["not_reproducible"]) == set(manifest.NOT_REPRODUCIBLE) - optional
+    # the named exceptions are the timing files (patterns: a * stands for a parameter set), and the build
+    # makes all of them but those of a script (pipeline.json), of the optional target crosscheck
+    # (lammps_timing.json) and of Snakemake's report (made on request)
+    optional = {"benchmarks/pipeline.json", "crosscheck/lammps_timing.json", "snakemake_report.*"}
+    made = {pattern for pattern in manifest.NOT_REPRODUCIBLE
+            if any(fnmatch.fnmatchcase(rel, pattern) for rel in man["not_reproducible"])}
+    assert made == set(manifest.NOT_REPRODUCIBLE) - optional
     # the report and the notebook show no timings (they live in their own files)
     for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
         text = (results / rel).read_text()

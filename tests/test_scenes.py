@@ -16,14 +16,15 @@ import json, sys
 from grainbreak.generated import loader as codegen
 from grainbreak.model import parameters as params
 from grainbreak.config import validate as config
-from grainbreak.outputs.figdata import fig5_data
-from grainbreak.outputs.figures import plot_fig5
+from grainbreak.outputs.figdata import fig5_data, sec3_data
+from grainbreak.outputs.figures import plot_sec3
 cfg = config.load_config({str(REPO + '/config/config.yaml')!r})
 fig = cfg["figures"]["fig5"]
 p = params.resolve(cfg, fig["parameter_set"])
 data = fig5_data(codegen.load_module({derived!r}), codegen.load_module({printed!r}), p,
-                 params.resolve_choices(cfg), fig["delta_max_over_delta_b"])
-plot_fig5(data, {str(tmp_path / 'f.pdf')!r}, {str(tmp_path / 'f.png')!r})
+                 params.resolve_choices(cfg), fig["delta_max_over_delta_b"], rotations=cfg["solver"]["rotations"])
+plot_sec3(sec3_data(cfg, "fig6", codegen.load_module({derived!r}), codegen.load_module({printed!r})),
+          {str(tmp_path / 'f.pdf')!r}, {str(tmp_path / 'f.png')!r})
 from grainbreak.solve import events
 from grainbreak.model import homogenization
 from grainbreak.solve import incremental as solver

@@ -59,3 +59,50 @@ def test_a_point_reproduces_the_closed_form(cfg):
     ref = closedform.breakage(artefacts.derived_module(), params.resolve(cfg, "fig5", {"beta": 0.6}),
                               params.resolve_choices(cfg))
     assert row["Delta_b"] == ref.Delta_b and row["criterion"] == ref.criterion
+
+
+def test_study_captions_are_words_made_from_the_entry_and_the_summary(cfg):
+    """results/report.html and Snakemake's report caption each study in words -- what was varied over
+    which values, the base set, the route, which criterion governs where -- made from its config entry
+    and summary (grainbreak.outputs.captions), not a Python dict."""
+    import pathlib
+
+    from grainbreak.outputs import captions as C
+
+    mod = artefacts.derived_module()
+    template = (pathlib.Path(__file__).resolve().parent.parent / "workflow/report/study.rst").read_text()
+    for name in ("alpha_beta_map", "mu_m_duplicate"):
+        study = cfg["studies"][name]
+        pts = studies.points(study)[:: max(1, len(studies.points(study)) // 9)]
+        rows = [studies.evaluate_point(cfg, study, pt, mod)[0] for pt in pts]
+        text = C.render(template, C.study_context(studies.summarize(name, study, rows)))
+        assert "{" not in text and "'" not in text and text.startswith(f"Parameter study {name}: ")
+        for k, spec in study["vary"].items():
+            if isinstance(spec, list):
+                assert f"{k} = " + " and ".join(str(v) for v in spec) in text  # two values: "a and b"
+            else:
+                (kind, (a, b, n)), = spec.items()
+                assert f"{k} from {a:.4g} to {b:.4g} ({n} values{', log' if kind == 'log' else ''})" in text
+        assert f"around the set {study['base']}; {C.ROUTE_WORDS[study['route']]};" in text
+        crit = {r["criterion"] for r in rows}
+        assert (f"{crit.pop()} governs everywhere" in text) if len(crit) == 1 else ("governs at" in text)
+    assert C.vary_words({"alpha": {"lin": [1.0, 10.0, 37]}, "beta": {"log": [0.2, 5.0, 37]}}) == \
+        "alpha from 1 to 10 (37 values) × beta from 0.2 to 5 (37 values, log)"
+    assert C.governs_words({"shear": 3, "tension": 1}, 4) == "shear governs at 3, tension governs at 1 of 4 points"
+    with pytest.raises(Exception, match="nope"):
+        C.render("{{ nope }}", {})  # a caption never shows an empty hole
+
+
+def test_one_caption_file_serves_every_study():
+    """Snakemake's report reads one caption file for all of a rule's outputs and renders it with the
+    job's wildcards: the file picks the study's own text."""
+    from types import SimpleNamespace
+
+    from grainbreak.outputs import captions as C
+
+    text = C.per_study({"a_b": "caption of a_b", "c1": "caption of c1"})
+    for study in ("a_b", "c1"):
+        got = C.render(text, {"snakemake": SimpleNamespace(wildcards=SimpleNamespace(study=study))})
+        assert got.strip() == f"caption of {study}"
+    with pytest.raises(ValueError, match="braces"):
+        C.per_study({"x": "a {{ b }}"})

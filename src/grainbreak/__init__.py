@@ -8,12 +8,13 @@ contract in pyproject.toml, run by tests/test_architecture.py):
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
-               report_html (the errata report), site (results/report.html), studies (parameter
+               report_html (the errata report), site (results/report.html), captions (every
+               caption in words, for Snakemake's report and the page), studies (parameter
                studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, context, indices, numeric (the
                equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
-               (engine, compare: the LAMMPS cross-check)
+               (our DEM: engine, probe, errors; compare, runs, sets: the cross-check)
     generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
     paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)
     solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one

@@ -48,7 +48,11 @@ rule fig_work_precision:
         code=code("fig_work_precision.py"),
     output:
         pdf="results/benchmarks/work_precision.pdf",
-        png="results/benchmarks/work_precision.png",
+        png=report(
+            "results/benchmarks/work_precision.png",
+            caption=caption("work_precision"),
+            category="Benchmarks",
+        ),
     log:
         "results/logs/fig_work_precision.log",
     conda:

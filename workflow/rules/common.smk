@@ -3,6 +3,7 @@
 import glob
 import json
 import os
+import re
 import sys
 
 from snakemake.utils import update_config
@@ -19,6 +20,7 @@ from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
 from grainbreak.paper.printed import USED as PRINTED_USED
 from grainbreak.paper.transcription import validate_paper
+from grainbreak.verify.lammps.runs import BASE_SETTINGS, REPEAT_SETTINGS
 
 
 def refuse(exc):
@@ -86,6 +88,12 @@ def job_config(*paths, sets=()):
 #: the model's inputs, read by every rule that resolves a parameter set
 MODEL = ("paper_constants", "choices")
 FIGURES = ("figures.fig5", "figures.fig6", "figures.fig7")
+#: the paper's parameter sets (config figures): where our DEM (LAMMPS) runs
+PAPER_SETS = figure_sets(config)
+PAPER_SETS_RE = "|".join(re.escape(s) for s in PAPER_SETS)
+#: what the DEM's base run and its repeats read of config crosscheck
+DEM_BASE = tuple(f"crosscheck.{k}" for k in BASE_SETTINGS)
+DEM_REPEATS = tuple(f"crosscheck.{k}" for k in REPEAT_SETTINGS)
 
 
 def eq_file(eid):
@@ -93,6 +101,17 @@ def eq_file(eid):
 
 
 STUDIES = sorted(config["studies"])
+
+#: the caption templates (workflow/report/) and the captions the rule `captions` renders from them
+#: with the build's numbers; report() takes a caption path relative to the rule file (workflow/rules/)
+CAPTION_TEMPLATES = ("fig5", "sec3", "errata", "study", "work_precision")
+CAPTIONS = {name: f"results/captions/{name}.rst"
+            for name in ("fig5", "fig6", "fig7", "errata", "work_precision", "studies")}
+
+
+def caption(name):
+    """The path report() wants for a rendered caption: relative to workflow/rules/."""
+    return os.path.join("..", "..", CAPTIONS[name])
 
 
 def study_chunks(wildcards):

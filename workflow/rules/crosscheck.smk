@@ -1,27 +1,76 @@
-# The optional cross-check against LAMMPS (not part of `all`): snakemake -j2 crosscheck
+# Our DEM (LAMMPS): the base run of a paper set (the Fig. 5 set's is part of `all`: Fig. 5 draws it),
+# and the optional cross-check at every paper set with its repeats: snakemake -j2 crosscheck
 
 
-rule crosscheck_lammps:
-    """The six-disc assembly in LAMMPS against the incremental solver: results/crosscheck/lammps.json."""
+rule dem_run:
+    """Our DEM: the six discs in LAMMPS at one paper set, beside the solver with the DEM's conventions
+    (the base run, reproducible bytes; its wall times in a file of their own)."""
     input:
-        code=code("crosscheck_lammps.py"),
+        code=code("dem_run.py"),
     output:
-        "results/crosscheck/lammps.json",
+        json="results/dem/{pset}.json",
+        timing="results/dem/timing/{pset}.json",
     log:
-        "results/logs/crosscheck_lammps.log",
+        "results/logs/dem_run_{pset}.log",
+    wildcard_constraints:
+        pset=PAPER_SETS_RE,
     conda:
         "../envs/grainbreak.yaml"
     resources:
         mem_mb=1000,
         runtime=10,
     params:
-        config=job_config(*MODEL, "crosscheck", sets=[config["crosscheck"]["parameter_set"]]),
+        config=lambda wildcards: job_config(
+            *MODEL, *DEM_BASE, "sec3", sets=[wildcards.pset]
+        ),
+    script:
+        "../scripts/dem_run.py"
+
+
+rule crosscheck_repeats:
+    """One paper set's DEM at half the loading rate and with every stiffness x f (quasi-static? geometric?)."""
+    input:
+        base="results/dem/{pset}.json",
+        code=code("crosscheck_repeats.py"),
+    output:
+        "results/crosscheck/repeats/{pset}.json",
+    log:
+        "results/logs/crosscheck_repeats_{pset}.log",
+    wildcard_constraints:
+        pset=PAPER_SETS_RE,
+    conda:
+        "../envs/grainbreak.yaml"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        config=lambda wildcards: job_config(
+            *MODEL, *DEM_BASE, *DEM_REPEATS, sets=[wildcards.pset]
+        ),
+    script:
+        "../scripts/crosscheck_repeats.py"
+
+
+rule crosscheck_lammps:
+    """LAMMPS against the solver at every paper set: results/crosscheck/lammps.json (and its wall times)."""
+    input:
+        bases=expand("results/dem/{pset}.json", pset=PAPER_SETS),
+        timings=expand("results/dem/timing/{pset}.json", pset=PAPER_SETS),
+        repeats=expand("results/crosscheck/repeats/{pset}.json", pset=PAPER_SETS),
+        code=code("crosscheck_lammps.py"),
+    output:
+        json="results/crosscheck/lammps.json",
+        timing="results/crosscheck/lammps_timing.json",
+    log:
+        "results/logs/crosscheck_lammps.log",
+    conda:
+        "../envs/grainbreak.yaml"
     script:
         "../scripts/crosscheck_lammps.py"
 
 
 rule crosscheck_figure:
-    """F(Delta) of LAMMPS and the solver on one figure, and their relative difference."""
+    """F(Delta) of LAMMPS and the solver at every paper set, their differences, disc 3's cell stress."""
     input:
         "results/crosscheck/lammps.json",
         code=code("crosscheck_figure.py"),
@@ -37,7 +86,7 @@ rule crosscheck_figure:
 
 
 rule crosscheck:
-    """Target: the LAMMPS cross-check (JSON and figure)."""
+    """Target: the LAMMPS cross-check at every paper set (JSON and figure)."""
     input:
         rules.crosscheck_lammps.output,
         rules.crosscheck_figure.output,

@@ -71,8 +71,12 @@ rule errata_report:
         code=code("errata_report.py"),
     output:
         json="results/errata/errata.json",
-        md="results/errata/errata.md",
-        html="results/errata/errata.html",
+        md=report(
+            "results/errata/errata.md", caption=caption("errata"), category="Errata"
+        ),
+        html=report(
+            "results/errata/errata.html", caption=caption("errata"), category="Errata"
+        ),
     log:
         "results/logs/errata_report.log",
     conda:

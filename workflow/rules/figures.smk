@@ -1,5 +1,5 @@
 rule fig5_data:
-    """Every number Fig. 5 draws: breakage points of both equation sets (no sympy)."""
+    """Every number Fig. 5 draws but the DEM's: both equation sets, the exact event path (no sympy)."""
     input:
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
@@ -12,20 +12,26 @@ rule fig5_data:
         "../envs/grainbreak.yaml"
     params:
         config=job_config(
-            *MODEL, "figures.fig5", sets=[config["figures"]["fig5"]["parameter_set"]]
+            *MODEL,
+            "figures.fig5",
+            "solver.rotations",
+            sets=[config["figures"]["fig5"]["parameter_set"]],
         ),
     script:
         "../scripts/fig5_data.py"
 
 
 rule fig5:
-    """Fig. 5: force-displacement, derived vs printed closed forms."""
+    """Fig. 5: force-displacement: derived and printed closed forms, the solver, our DEM (LAMMPS)."""
     input:
-        "results/data/fig5.json",
+        data="results/data/fig5.json",
+        dem=f"results/dem/{config['figures']['fig5']['parameter_set']}.json",
         code=code("fig5.py"),
     output:
         pdf="results/figures/fig5.pdf",
-        png="results/figures/fig5.png",
+        png=report(
+            "results/figures/fig5.png", caption=caption("fig5"), category="Figures"
+        ),
     log:
         "results/logs/fig5.log",
     conda:
@@ -35,7 +41,8 @@ rule fig5:
 
 
 rule sec3_data:
-    """Every number Fig. 6 / Fig. 7 draws: both routes through breakage, through Sec. 3."""
+    """Every number Fig. 6 / Fig. 7 draws: both routes through breakage (closed form, exact event
+    path), through Sec. 3."""
     input:
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
@@ -52,7 +59,8 @@ rule sec3_data:
         config=lambda wildcards: job_config(
             *MODEL,
             f"figures.{wildcards.fig}",
-            "solver",
+            "solver.rotations",
+            "solver.dmax_over_delta_b",
             "sec3",
             sets=config["figures"][wildcards.fig]["parameter_sets"],
         ),
@@ -67,7 +75,9 @@ rule fig6:
         code=code("fig6.py"),
     output:
         pdf="results/figures/fig6.pdf",
-        png="results/figures/fig6.png",
+        png=report(
+            "results/figures/fig6.png", caption=caption("fig6"), category="Figures"
+        ),
     log:
         "results/logs/fig6.log",
     conda:
@@ -83,7 +93,9 @@ rule fig7:
         code=code("fig7.py"),
     output:
         pdf="results/figures/fig7.pdf",
-        png="results/figures/fig7.png",
+        png=report(
+            "results/figures/fig7.png", caption=caption("fig7"), category="Figures"
+        ),
     log:
         "results/logs/fig7.log",
     conda:

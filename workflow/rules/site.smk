@@ -7,6 +7,8 @@ rule site:
         work_precision="results/benchmarks/work_precision.png",
         study_png=expand("results/studies/{study}/figure.png", study=STUDIES),
         study_summary=expand("results/studies/{study}/summary.json", study=STUDIES),
+        captions=[CAPTIONS[f] for f in ("fig5", "fig6", "fig7")],
+        study_captions="results/captions/studies.json",
         notebook="results/notebook/notebook.html",
         code=code("site.py"),
     output:

@@ -30,7 +30,12 @@ rule study_merge:
         csv="results/studies/{study}/data.csv",
         summary="results/studies/{study}/summary.json",
         pdf="results/studies/{study}/figure.pdf",
-        png="results/studies/{study}/figure.png",
+        png=report(
+            "results/studies/{study}/figure.png",
+            caption=caption("studies"),
+            category="Parameter studies",
+            subcategory="{study}",
+        ),
     log:
         "results/logs/studies/{study}_merge.log",
     conda:

@@ -91,11 +91,12 @@ $defs:
     type: object
   Crosscheck:
     additionalProperties: false
-    description: The optional cross-check against LAMMPS (docs/crosscheck.md).
+    description: 'Our DEM (LAMMPS): the base run of each paper set and the cross-check''s repeats (docs/crosscheck.md).'
     properties:
       parameter_set:
         anyOf:
-        - description: 'a parameter set (default: the Fig. 5 set)'
+        - description: 'the set of `grainbreak crosscheck` (default: the Fig. 5 set; the workflow runs every set
+            of figures)'
           type: string
         - type: 'null'
         default: null
@@ -179,7 +180,7 @@ $defs:
         type: string
       delta_max_over_delta_b:
         default: 1.25
-        description: x-axis extent / the larger breakage displacement of the two equation sets
+        description: x-axis extent / the largest breakage displacement of the closed forms and the solver
         exclusiveMinimum: 1
         maximum: 10
         title: Delta Max Over Delta B
@@ -440,7 +441,9 @@ $defs:
     type: object
   Solver:
     additionalProperties: false
-    description: The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7.
+    description: 'The solver (the mechanical route through breakage: the exact event-driven path) as Figs. 5-7 and
+
+      the studies of route events or incremental use it.'
     properties:
       rotations:
         default: free
@@ -449,13 +452,6 @@ $defs:
         - free
         - locked
         title: Rotations
-      steps:
-        default: 200
-        description: load steps
-        maximum: 100000
-        minimum: 1
-        title: Steps
-        type: integer
       dmax_over_delta_b:
         default: 1.6
         description: final push / the closed-form breakage displacement

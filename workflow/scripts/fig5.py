@@ -1,4 +1,4 @@
-"""Rule fig5: draw Fig. 5 from results/data/fig5.json."""
+"""Rule fig5: draw Fig. 5 from results/data/fig5.json and the DEM run of its set."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -11,4 +11,5 @@ import json
 
 from grainbreak.outputs.figures import plot_fig5
 
-plot_fig5(json.load(open(snakemake.input[0])), snakemake.output.pdf, snakemake.output.png)
+plot_fig5(json.load(open(snakemake.input.data)), json.load(open(snakemake.input.dem)), snakemake.output.pdf,
+          snakemake.output.png)

@@ -14,5 +14,6 @@ from grainbreak.outputs.figdata import fig5_data
 
 fig = cfg["figures"]["fig5"]
 data = fig5_data(load_module(snakemake.input.derived), load_module(snakemake.input.printed),
-                 resolve(cfg, fig["parameter_set"]), resolve_choices(cfg), fig["delta_max_over_delta_b"])
+                 resolve(cfg, fig["parameter_set"]), resolve_choices(cfg), fig["delta_max_over_delta_b"],
+                 rotations=cfg["solver"]["rotations"])
 write_json(snakemake.output[0], data)

@@ -7,6 +7,7 @@ from grainbreak.core.jobs import start
 
 start(snakemake)  # the rule's log
 
+import json
 import os
 
 from grainbreak.core.jsonio import write_text
@@ -14,6 +15,8 @@ from grainbreak.outputs.site import site_html
 
 studies = {os.path.basename(os.path.dirname(png)): (png, summ)
            for png, summ in zip(snakemake.input.study_png, snakemake.input.study_summary)}
+captions = {os.path.splitext(os.path.basename(p))[0]: open(p).read() for p in snakemake.input.captions}
 page = site_html("results", snakemake.input.figures, studies, notebook=snakemake.input.get("notebook"),
-                 errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision)
+                 errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision,
+                 captions=captions, study_captions=json.load(open(snakemake.input.study_captions)))
 write_text(snakemake.output[0], page)

@@ -251,7 +251,7 @@ def _setting_value(text):
 
 
 def cmd_crosscheck(args):
-    from ..verify.lammps import compare as X
+    from ..verify.lammps import runs as X
 
     raw = read_yaml(args.config, P.ConfigError)
     cfg = load_config(args.config)
@@ -267,7 +267,7 @@ def cmd_crosscheck(args):
         d = os.path.dirname(os.path.abspath(args.out))
         if not os.path.isdir(d):
             raise InputError(f"--out {args.out}: directory {d} does not exist")
-    rec = X.crosscheck(p, settings)
+    rec = X.crosscheck(p, settings, cfg["sec3"])
     if args.out:
         write_json(args.out, rec)
     if args.json:
@@ -285,6 +285,9 @@ def cmd_crosscheck(args):
         print(f"{'criterion':26}{lb['criterion'] + ' ' + lb['contact']:>14}{sb['criterion'] + ' ' + sb['contact']:>14}")
         if "post_rel_rms" in c:
             print(f"{'after breakage, rms':26}{'':28}{c['post_rel_rms']:12.2e}")
+        for name, q in rec["cell_stress"]["points"].items():
+            print(f"{'cell sigma_d, ' + name.replace('_breakage', '') + ' (N/m)':26}{q['dem']:14.6g}"
+                  f"{q['average']:14.6g}{q['dem_vs_average']:12.2e}   (56): {q['eq56']:.6g} ({q['dem_vs_eq56']:+.2e})")
     else:
         print(f"breakage: LAMMPS {'yes' if lb else 'no'}, solver {'yes' if sb else 'no'}")
     print(f"geometric estimate 0.1 Delta_b/R = {c['geometric_estimate_at_breakage']:.2e}")

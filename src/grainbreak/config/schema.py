@@ -185,7 +185,7 @@ class ParameterSet(Section):
 
 class Fig5(Section):
     parameter_set: Name("the parameter set of Fig. 5")
-    delta_max_over_delta_b: Num("x-axis extent / the larger breakage displacement of the two equation sets",
+    delta_max_over_delta_b: Num("x-axis extent / the largest breakage displacement of the closed forms and the solver",
                                 1, 10, lo_open=True) = 1.25
 
 
@@ -200,10 +200,10 @@ class Figures(Section):
 
 
 class Solver(Section):
-    """The incremental solver (mechanical route through breakage) as used by Figs. 6 and 7."""
+    """The solver (the mechanical route through breakage: the exact event-driven path) as Figs. 5-7 and
+    the studies of route events or incremental use it."""
 
     rotations: Choice(ROTATIONS, "boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)") = "free"
-    steps: Num("load steps", 1, 100000, integer=True) = 200
     dmax_over_delta_b: Num("final push / the closed-form breakage displacement", 1, 10, lo_open=True) = 1.6
 
 
@@ -218,9 +218,10 @@ class Sec3(Section):
 
 
 class Crosscheck(Section):
-    """The optional cross-check against LAMMPS (docs/crosscheck.md)."""
+    """Our DEM (LAMMPS): the base run of each paper set and the cross-check's repeats (docs/crosscheck.md)."""
 
-    parameter_set: Optional[Name("a parameter set (default: the Fig. 5 set)")] = None
+    parameter_set: Optional[Name("the set of `grainbreak crosscheck` (default: the Fig. 5 set; the workflow "
+                                 "runs every set of figures)")] = None
     dmax_over_delta_b: Num("final push / the solver's Delta_b", 1, 10, lo_open=True) = 1.6
     loading_steps: Num("LAMMPS time steps from Delta = 0 to dmax", 1000, 10**8, integer=True) = 400000
     checks: Num("criterion checks (recorded points) over the loading", 10, 10**6, integer=True) = 400

@@ -2,6 +2,10 @@
 part of the configuration the rule passed it, and -- when GRAINBREAK_TRACE names a directory (the
 staleness tests) -- record what it read and which grainbreak modules it ran.
 
+A job that stops on a grainbreak error (grainbreak.core.errors: LAMMPS that cannot be loaded, a
+solver that does not converge, ...) fails with its one line, `grainbreak: <kind>: <message>`, on the
+job's stderr (which Snakemake shows) and in its log, and the error's exit code -- no traceback.
+
 The rule passes the configuration as one params entry, `config`: a canonical JSON string of exactly
 the sections (and, for parameter_sets, figures, benchmarks and studies, exactly the members) its
 script reads (workflow/rules/common.smk, `job_config`).  Snakemake compares params between runs, so
@@ -15,7 +19,9 @@ import json
 import os
 import sys
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "Recording"]
+from .errors import GrainbreakError, report_line
+
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
@@ -58,9 +64,28 @@ class Recording(dict):
         return [v for _, v in self.items()]
 
 
+def one_line_errors(log):
+    """sys.excepthook: a GrainbreakError ends the job with its one line (on the job's own stderr and
+    in the log) and its exit code; anything else keeps its traceback (in the log)."""
+    default = sys.excepthook
+
+    def hook(kind, exc, tb):
+        if isinstance(exc, GrainbreakError):
+            line = report_line(exc)
+            for stream in (log, sys.__stderr__):
+                stream.write(line + "\n")
+                stream.flush()
+            sys.stdout.flush()
+            os._exit(exc.exit_code)  # the error's exit code (the trace of a failed job is not written)
+        default(kind, exc, tb)
+
+    return hook
+
+
 def start(snakemake) -> dict:
     """Redirect stderr to the rule's log and return the job's configuration (a dict)."""
     sys.stderr = open(snakemake.log[0], "w")
+    sys.excepthook = one_line_errors(sys.stderr)
     params = snakemake.params
     cfg = json.loads(params.config) if "config" in params.keys() else {}
     trace = os.environ.get(TRACE_ENV)

@@ -9,5 +9,5 @@ __all__, __getattr__, __dir__ = exports(__name__, {
     "parameters": ["MODEL_PARAMETERS", "STIFFNESSES", "check_value", "resolve", "resolve_choices", "sec4_rules"],
     "choices": ["CHOICES"],
     "stiffness": ["STIFFNESS", "contact_stiffness_names"],
-    "homogenization": ["element", "along_curve", "closed_form_path"],
+    "homogenization": ["element", "along_curve", "along_events", "closed_form_path"],
 })

@@ -33,7 +33,7 @@ from . import contact as cl
 from .geometry import CONTACTS
 from .stiffness import STIFFNESS, stage
 
-__all__ = ["cell_area", "contact_displacements", "element", "along_curve", "closed_form_path"]
+__all__ = ["cell_area", "contact_displacements", "element", "along_curve", "along_events", "closed_form_path"]
 
 
 def cell_area(sec3, R):
@@ -119,15 +119,45 @@ def along_curve(curve, sec3):
     return out
 
 
-def closed_form_path(p, sec3, res):
+def along_events(path, sec3, per_segment=0):
+    """element() along an event-driven path (grainbreak.solve.events.EventPath): exact at every event
+    point, from the path's own state (disc 3's displacement, every contact's forces); with
+    per_segment > 0 also at that many equally spaced points inside each segment between two points of
+    different Delta, where q and the forces are affine in Delta (the contact modes are fixed), so the
+    state there is exact too.  The breakage point appears twice (before / after re-equilibration).
+    Returns (points, index): index[k] is the position in points of the path's k-th point."""
+    p = path.params
+    names = list(path.q_names)
+    ix, iy = names.index("ux3"), names.index("uy3")
+    out, index = [], []
+
+    def at(D, q, f, broken):
+        forces = {c: tuple(float(v) for v in f[k]) for k, c in enumerate(path.contacts)}
+        out.append(element(p, sec3, float(q[ix]), float(q[iy]), forces, bool(broken), float(D)))
+
+    D, Q, Fc, B = path.Delta_push, path.q, path.forces, path.broken
+    for k in range(len(D)):
+        if k and per_segment and D[k] > D[k - 1]:
+            for j in range(1, per_segment + 1):
+                w = j / (per_segment + 1)
+                at(D[k - 1] + w * (D[k] - D[k - 1]), Q[k - 1] + w * (Q[k] - Q[k - 1]),
+                   Fc[k - 1] + w * (Fc[k] - Fc[k - 1]), B[k])
+        index.append(len(out))
+        at(D[k], Q[k], Fc[k], B[k])
+    return out, index
+
+
+def closed_form_path(p, sec3, res, per_segment=0):
     """The paper's route (closed form): elastic rise with u = K1e Delta, v = K2e Delta, then at Delta_b
     the post-breakage springs at the same displacements plus the energy-balance rotations of (38)
-    (discs 4, 1 clockwise by theta_b, disc 3 counter-clockwise).  res: a closedform.Breakage."""
+    (discs 4, 1 clockwise by theta_b, disc 3 counter-clockwise).  res: a closedform.Breakage.
+    Points: the origin, per_segment points inside the rise, Delta_b before and after breakage."""
     if res.Delta_b is None:
         return []
     R = p["R"]
     pts = []
-    for D_push, broken in ((0.0, False), (res.Delta_b, False), (res.Delta_b, True)):
+    rise = [(res.Delta_b * j / (per_segment + 1), False) for j in range(per_segment + 1)]
+    for D_push, broken in rise + [(res.Delta_b, False), (res.Delta_b, True)]:
         D = -D_push
         u, v = res.K1e * D, res.K2e * D
         th = (res.theta_b or 0.0) if broken else 0.0

@@ -4,8 +4,9 @@ the page of the whole build, the parameter studies, and the manifest of reproduc
 from ..core.lazy import exports
 
 __all__, __getattr__, __dir__ = exports(__name__, {
-    "figdata": ["fig5_data", "sec3_data", "curve_points"],
-    "figures": ["plot_fig5", "plot_sec3"],
+    "figdata": ["fig5_data", "sec3_data", "curve_points", "fig5_dem_differences"],
+    "figures": ["plot_fig5", "plot_sec3", "fig5_caption"],
+    "captions": ["render", "fig5_context", "sec3_context", "study_context", "errata_context", "per_study"],
     "plots": ["plot_work_precision", "plot_study", "plot_crosscheck"],
     "report": ["build"],
     "report_md": ["to_markdown"],

@@ -19,8 +19,9 @@ __all__ = ["MANIFEST", "TIMINGS", "NOT_REPRODUCIBLE", "TIMING_FILES", "exception
 
 MANIFEST = "manifest.json"
 
-#: results/-relative path patterns -> (why the bytes differ between two clean builds, whether the
-#: errata report links it among the timing files).  The one list of timing files.
+#: results/-relative path patterns (fnmatch: a * stands for a parameter set's name) -> (why the bytes
+#: differ between two clean builds, whether the errata report links it among the timing files; a
+#: pattern with a * is never linked).  The one list of timing files.
 TIMINGS = {
     "benchmarks/work_precision.json": ("timings (run time of each solver on this machine, throughput)", True),
     "benchmarks/work_precision.csv": ("timings (the rows of work_precision.json)", True),
@@ -29,8 +30,12 @@ TIMINGS = {
     "benchmarks/stress_test_timing.json": ("timing (run time of the 50-digit reference)", True),
     "benchmarks/pipeline.json": ("timings of workflow/scripts/bench_pipeline.py (not a rule; only if it was run)",
                                  False),
-    "crosscheck/lammps.json": ("wall times of LAMMPS and the solver, speed ratio (the optional target crosscheck; "
-                               "the rest of the record is reproducible)", False),
+    "dem/timing/*.json": ("wall times of our DEM (LAMMPS) base run and of the solver on the same push, speed "
+                          "ratios (the run itself, results/dem/<set>.json, is reproducible)", False),
+    "crosscheck/lammps_timing.json": ("wall times of every set's DEM base run (the optional target crosscheck; "
+                                      "its record, crosscheck/lammps.json, is reproducible)", False),
+    "snakemake_report.*": ("Snakemake's own report, made on request (snakemake --report): job start and end times",
+                           False),
 }
 NOT_REPRODUCIBLE = {pattern: why for pattern, (why, _) in TIMINGS.items()}
 #: the timing files the errata report points to (results/-relative)

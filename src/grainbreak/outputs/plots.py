@@ -4,6 +4,7 @@ figure, the LAMMPS cross-check (matplotlib only)."""
 from __future__ import annotations
 
 import math
+import textwrap
 
 import numpy as np
 
@@ -101,41 +102,89 @@ def plot_study(name, study, rows, curves, pdf_path, png_path):
     save(fig, pdf_path, png_path, dpi=130)
 
 
+def _fmt(v, spec="+.1e"):
+    return "—" if v is None else (f"{v:{spec}}" if isinstance(v, float) else str(v))
+
+
 def plot_crosscheck(rec, pdf_path, png_path):
-    """The LAMMPS cross-check: F(Delta) of both, and their difference against 0.1 Delta/R."""
-    R = rec["parameters"]["R"]
-    lc = rec["lammps_curve"]
-    sc = np.array(rec["solver_curve"])
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
-    ax.plot(sc[:, 0] * 1e6, sc[:, 1], color="C0", lw=2.2, label="grainbreak solver (free rotations)")
-    Dl = np.array([q[0] for q in lc])
-    Fl = np.array([q[1] for q in lc])
-    ax.plot(Dl * 1e6, Fl, color="C3", lw=1.0, ls="--", marker=".", ms=2.5, label=f"LAMMPS {rec['lammps_version']}")
-    ax.set_xlabel("Δ, downward displacement of disc 4 (µm)")
-    ax.set_ylabel("F, force on disc 4 (N)")
-    ax.set_xlim(0, rec["dmax"] * 1e6)
-    ax.set_ylim(bottom=0)
-    c = rec["comparison"]
-    txt = (f"K (Δ→0): {c['K_rel']:+.1e}   Δ_b: {c.get('Delta_b_rel', float('nan')):+.1e}\n"
-           f"F_b: {c.get('F_b_rel', float('nan')):+.1e}   F after: {c.get('F_after_rel', float('nan')):+.1e}\n"
-           f"post-breakage rms: {c.get('post_rel_rms', float('nan')):.1e}   (LAMMPS − solver) / solver")
-    ax.text(0.02, 0.97, txt, transform=ax.transAxes, va="top", fontsize=7, family="monospace")
-    ax.legend(fontsize=7, loc="lower right")
-    ax.set_title("Six-disc assembly: LAMMPS (bpm/rotational + granular) vs solver", fontsize=9)
-    pre = c["pre_curve"]
-    bx.plot(np.array(pre["Delta"]) / R * 1e3, pre["rel"], color="C3", lw=1.2, label="before breakage: secant K")
-    if "post_curve" in c:
-        post = c["post_curve"]
-        bx.plot(np.array(post["Delta"]) / R * 1e3, post["rel"], color="C2", lw=1.2, label="after breakage: F")
-    x = np.linspace(0, rec["dmax"] / R, 50)
-    bx.plot(x * 1e3, -0.1 * x, color="k", lw=0.8, ls=":", label="∓0.1 Δ/R (finite-displacement geometry)")
-    bx.plot(x * 1e3, 0.1 * x, color="k", lw=0.8, ls=":")
-    bx.set_xlabel("Δ/R (×10⁻³)")
-    bx.set_ylabel("(LAMMPS − solver) / solver")
-    lo = max(abs(v) for v in pre["rel"][len(pre["rel"]) // 10:] + [0.1 * rec["dmax"] / R]) * 2
-    bx.set_ylim(-lo, lo)
-    bx.axhline(0, color="0.7", lw=0.6)
-    bx.legend(fontsize=7, loc="lower left")
-    bx.set_title("Relative difference (the first increments: start-up transient)", fontsize=9)
-    fig.tight_layout()
-    save(fig, pdf_path, png_path, dpi=150)
+    """The LAMMPS cross-check at every paper set (results/crosscheck/lammps.json): per set F(Delta) of
+    both, their relative difference against 0.1 Delta/R, and sigma_d of disc 3's cell (DEM, the
+    solver's average stress, (56) on the solver's state); the table below."""
+    sets = rec["sets"]
+    n = len(sets)
+    fig, axes = plt.subplots(3, n, figsize=(3.5 * n, 11.5), squeeze=False)
+    for k, (name, r) in enumerate(sets.items()):
+        ax, bx, cx = axes[:, k]
+        R = r["parameters"]["R"]
+        um = 1e6
+        sc = np.array(r["solver_curve"])
+        ax.plot(sc[:, 0] * um, sc[:, 1], color="C0", lw=2.0, label="solver (DEM's conventions)")
+        lc = r["lammps_curve"]
+        Dl = np.array([q[0] for q in lc]) * um
+        Fl = np.array([q[1] for q in lc])
+        ax.plot(Dl, Fl, color="C3", lw=0, marker=".", ms=2.0, label=f"LAMMPS {r['lammps_version']}")
+        lb, sb = r["lammps"]["breakage"], r["solver"]["breakage"]
+        for b, color, mk, dy in ((sb, "C0", "o", -22), (lb, "C3", "v", -12)):
+            if b:
+                ax.plot([b["Delta_b"] * um], [b["F_b"]], marker=mk, color=color, ms=5, ls="none")
+                ax.plot([b["Delta_b"] * um], [b["F_after"]], marker=mk, color=color, ms=7, mfc="none", ls="none")
+                ax.annotate(f"breaks: {b['criterion']} at {b['contact']}", (b["Delta_b"] * um, b["F_b"]),
+                            xytext=(-4, dy), textcoords="offset points", fontsize=6, color=color, ha="right")
+        p = r["parameters"]
+        ax.set_title(f"{name}: α = {p['k1s'] / p['k2s']:g}, β = {p['k2n'] / p['k2s']:g}, k2s = {p['k2s']:.3g} N/m",
+                     fontsize=8)
+        ax.set_xlim(0, r["dmax"] * um)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("Δ (µm)", fontsize=7)
+        ax.legend(fontsize=6, loc="lower right")
+        c = r["comparison"]
+        pre = c["pre_curve"]
+        bx.plot(np.array(pre["Delta"]) / R * 1e3, pre["rel"], color="C3", lw=1.1, label="before breakage: secant F/Δ")
+        if "post_curve" in c:
+            bx.plot(np.array(c["post_curve"]["Delta"]) / R * 1e3, c["post_curve"]["rel"], color="C2", lw=1.1,
+                    label="after breakage: F")
+        x = np.linspace(0, r["dmax"] / R, 50)
+        bx.plot(x * 1e3, -0.1 * x, color="k", lw=0.7, ls=":", label="±0.1 Δ/R (geometry)")
+        bx.plot(x * 1e3, 0.1 * x, color="k", lw=0.7, ls=":")
+        bx.axhline(0, color="0.8", lw=0.6)
+        vals = pre["rel"][len(pre["rel"]) // 10:] + (c.get("post_curve") or {}).get("rel", []) + [0.1 * r["dmax"] / R]
+        lo = 1.3 * max(abs(v) for v in vals)
+        bx.set_ylim(-lo, lo)
+        bx.set_xlabel("Δ/R (×10⁻³)", fontsize=7)
+        bx.legend(fontsize=5.5, loc="lower left")
+        cs = r["cell_stress"]
+        Dc = np.array(cs["curve"]["Delta"]) * um
+        cx.plot(Dc, -np.array(cs["curve"]["dem"]), color="C3", lw=0, marker=".", ms=2.0,
+                label="DEM: (1/V) Σ f l, LAMMPS's forces")
+        Ds = np.array(cs["solver_curve"]["Delta"]) * um
+        cx.plot(Ds, -np.array(cs["solver_curve"]["average"]), color="C0", lw=1.6, label="solver: (1/V) Σ f l")
+        cx.plot(Ds, -np.array(cs["solver_curve"]["eq56"]), color="C1", lw=1.2, ls="--", label="solver: (56)")
+        cx.set_xlim(0, r["dmax"] * um)
+        cx.set_ylim(bottom=0)
+        cx.set_xlabel("Δ (µm)", fontsize=7)
+        cx.legend(fontsize=5.5, loc="lower right")
+        for a in (ax, bx, cx):
+            a.tick_params(labelsize=6.5)
+    axes[0, 0].set_ylabel("F, force on disc 4 (N)")
+    axes[1, 0].set_ylabel("(LAMMPS − solver) / solver")
+    axes[2, 0].set_ylabel("−σ_d of disc 3's cell (N/m)")
+    cols = ("set", "criterion", "sliding_before_breakage", "Delta_b_rel", "F_b_rel", "F_after_rel", "post_rel_rms",
+            "geometric_estimate", "cell_before_vs_average", "cell_before_vs_eq56", "cell_after_vs_average",
+            "cell_after_vs_eq56", "rate_max", "scaling_ratio_F_after")
+    heads = ("set", "criterion LAMMPS | solver", "slides before", "Δ_b", "F_b", "F after", "F after rms",
+             "0.1Δ_b/R", "σ_d bef. vs avg", "bef. vs (56)", "aft. vs avg", "aft. vs (56)", "rate", "×f ratio")
+    widths = (14, 27, 14, 9, 9, 9, 11, 9, 16, 13, 12, 13, 9, 9)
+    lines = [" ".join(f"{h:>{w}}" for h, w in zip(heads, widths))]
+    for row in rec["table"]:
+        cells = [_fmt(row[c], ".3g" if c == "scaling_ratio_F_after" else "+.1e") for c in cols]
+        lines.append(" ".join(f"{v:>{w}}" for v, w in zip(cells, widths)))
+    note = ("(LAMMPS − solver)/solver, relative; σ_d: DEM (1/V) Σ f l against the solver's average stress and "
+            "against (56) on the solver's state; rate: largest move of Δ_b, F_b, F after at half the loading rate "
+            "(quasi-static); ×f ratio: F after difference at ×1 over that with every stiffness ×f (geometric "
+            "differences shrink by about f).")
+    fig.text(0.01, 0.01, "\n".join(lines) + "\n" + textwrap.fill(note, 200), fontsize=6.3, family="monospace",
+             va="bottom")
+    fig.suptitle("Our DEM (LAMMPS: bpm/rotational bonds, granular contacts) against the solver at every paper set",
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0.09, 1, 0.97))
+    save(fig, pdf_path, png_path, dpi=120)

@@ -12,9 +12,17 @@ from .report_html import CSS
 __all__ = ["site_html"]
 
 
-def site_html(results_dir, figures, studies, notebook=None, errata_json=None, work_precision=None) -> str:
+def _caption(text):
+    """A caption (the RST of rule captions: plain paragraphs) as HTML paragraphs."""
+    return "".join(f"<p>{html.escape(' '.join(p.split()))}</p>" for p in text.split("\n\n") if p.strip())
+
+
+def site_html(results_dir, figures, studies, notebook=None, errata_json=None, work_precision=None,
+              captions=None, study_captions=None) -> str:
     """results/report.html: one offline page linking every artefact of the build (relative links),
-    with the figures shown and a caption each."""
+    with the figures shown and a caption each.  captions: {figure: caption text}, study_captions:
+    {study: caption text} (rule captions: in words, with the build's numbers)."""
+    captions, study_captions = captions or {}, study_captions or {}
     esc = html.escape
     rel = lambda p: os.path.relpath(p, results_dir)  # noqa: E731
     H = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>grainbreak: the build</title>",
@@ -35,27 +43,20 @@ def site_html(results_dir, figures, studies, notebook=None, errata_json=None, wo
         e = json.load(open(errata_json))
         H.append("<h2>Errata summary</h2><p>" + ", ".join(f"{k}: {v}" for k, v in e["summary"]["counts"].items())
                  + "</p>")
-    caps = {
-        "fig5": "Fig. 5: force-displacement of the assembly, derived vs printed closed forms (α = 3, β = 2).",
-        "fig6": "Fig. 6: −σ_d and −ε_v against −ε₂, α varied; closed form derived/printed, solver, average stress.",
-        "fig7": "Fig. 7: the same, β varied.",
-    }
     H.append("<h2>Figures</h2>")
     for f in figures:
         key = os.path.splitext(os.path.basename(f))[0]
         H.append(f"<figure><a href='{rel(f)[:-4]}.pdf'><img src='{rel(f)}' alt='{esc(key)}'></a>"
-                 f"<figcaption>{esc(caps.get(key, key))} (<a href='{rel(f)[:-4]}.pdf'>PDF</a>)</figcaption></figure>")
+                 f"<figcaption>{_caption(captions.get(key, key))}<p><a href='{rel(f)[:-4]}.pdf'>PDF</a></p>"
+                 "</figcaption></figure>")
     if work_precision:
         H.append("<h2>Speed and accuracy</h2><figure><img src='benchmarks/work_precision.png' alt='work-precision'>"
                  "<figcaption>Run time against error, and the fixed-step solver's error against its step "
                  "(results/benchmarks/).</figcaption></figure>")
     H.append("<h2>Parameter studies</h2>")
     for name, (png, summary) in studies.items():
-        s = json.load(open(summary))
-        moves = "; ".join(f"{q}: {s[q]['min']:.4g} .. {s[q]['max']:.4g}" for q in ("Delta_b", "F_b", "rel_drop")
-                          if q in s)
-        H.append(f"<figure><img src='{rel(png)}' alt='{esc(name)}'><figcaption>{esc(name)}: {esc(str(s['vary']))} "
-                 f"around {esc(s['base'])} ({esc(s['route'])}); {esc(moves)}; criteria {esc(str(s['criteria']))}. "
-                 f"<a href='{rel(os.path.dirname(png))}/data.csv'>data</a></figcaption></figure>")
+        H.append(f"<figure><img src='{rel(png)}' alt='{esc(name)}'><figcaption>{_caption(study_captions.get(name, name))}"
+                 f"<p><a href='{rel(os.path.dirname(png))}/data.csv'>data</a>, "
+                 f"<a href='{rel(summary)}'>summary</a></p></figcaption></figure>")
     H.append("</body></html>")
     return "\n".join(H)

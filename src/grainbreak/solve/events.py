@@ -204,6 +204,7 @@ def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tensio
     pt = _Pt(0.0, np.zeros(nq), np.zeros((NC, 3)), np.zeros((NC, 3)), np.zeros(NC), np.zeros(NC))
     modes = [("el",) if k == "lateral" else (("c", 0, 0) if k == "base" else ("lin",)) for k in KIND]
     pts = [pt]
+    flags = [False]  # bonds broken at each point of pts
     events = [{"Delta_push": 0.0, "kind": "start", "contact": None}]
     breakage = None
     fscale = max(p["C_N"], p["C_S"], p["M_C"] / R)
@@ -233,6 +234,7 @@ def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tensio
         sp, wp = model.history(modes, g, f, pt.sp, pt.wp, broken)
         pt = _Pt(Delta, q, g, f, sp, wp)
         pts.append(pt)
+        flags.append(broken)
         if not hits:
             events.append({"Delta_push": -Delta, "kind": "end", "contact": None})
             break
@@ -248,6 +250,7 @@ def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tensio
                 sp0[i] = wp0[i] = 0.0
             pt_a, modes = _reequilibrate(model, path, Delta, q, sp0, wp0, pt)
             pts.append(pt_a)
+            flags.append(True)
             events.append({"Delta_push": -Delta, "kind": "re-equilibrated", "contact": None})
             breakage = {"Delta_b": -Delta, "F_b": F_b, "F_after": _F(model, pt_a.f), "criterion": crit,
                         "contact": contact}
@@ -260,7 +263,9 @@ def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tensio
     scale = model.asm.scale
     return EventPath(rotations=rotations, broken_tension=broken_tension, q_names=Q_NAMES[rotations],
                      Delta_push=np.array([-x.Delta for x in pts]), F=np.array([_F(model, x.f) for x in pts]),
-                     q=np.array([x.q / scale for x in pts]), events=events, breakage=breakage, params=dict(p))
+                     q=np.array([x.q / scale for x in pts]), events=events, breakage=breakage, params=dict(p),
+                     contacts=CONTACT_NAMES, forces=np.array([x.f for x in pts]),
+                     broken=np.array(flags))
 
 
 def _F(model, f):

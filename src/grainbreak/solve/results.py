@@ -85,7 +85,10 @@ class Curve:
 @dataclass
 class EventPath:
     """Exact piecewise-linear path.  Points: 0, every event, the breakage point twice (before /
-    after re-equilibration), dmax.  events: one dict per event point (Delta_push, kind, contact)."""
+    after re-equilibration), dmax.  events: one dict per event point (Delta_push, kind, contact).
+    forces: (F^n, F^s, M) of every contact (names contacts) at each point, broken: the bonds broken
+    there -- exact at the points, and linear in Delta between two points of different Delta (the
+    contact modes are fixed along a segment, so q and the forces are affine in Delta there)."""
 
     rotations: str
     broken_tension: str
@@ -96,6 +99,9 @@ class EventPath:
     events: list
     breakage: dict | None
     params: dict = field(default_factory=dict)
+    contacts: tuple = ()
+    forces: np.ndarray | None = None
+    broken: np.ndarray | None = None
 
     def F_at(self, Delta_push, side="left"):
         """Force at pushes Delta_push (array), linear between event points.  At Delta_b itself

@@ -4,7 +4,9 @@ against grainbreak's solver (docs/crosscheck.md)."""
 from ...core.lazy import exports
 
 __all__, __getattr__, __dir__ = exports(__name__, {
-    "engine": ["import_lammps", "lammps_version", "lammps_coefficients", "run_lammps", "CrosscheckError",
-               "CrosscheckUnavailable"],
-    "compare": ["crosscheck", "SOLVER_OPTIONS"],
+    "errors": ["CrosscheckError", "CrosscheckUnavailable"],
+    "engine": ["import_lammps", "lammps_version", "lammps_coefficients", "run_lammps"],
+    "compare": ["SOLVER_OPTIONS", "dmax_for"],
+    "runs": ["base_run", "repeats", "crosscheck"],
+    "sets": ["merge", "merge_timing", "table_row"],
 })

@@ -1,8 +1,7 @@
-"""The comparison of the LAMMPS run with grainbreak's incremental solver on the same parameters:
-stiffness as Delta -> 0, Delta_b, F_b, F after, the post-breakage branch, a repeat at half the
-loading rate (quasi-static?), a repeat with every stiffness x f (do the differences scale with
-Delta/R?), and the solver's other conventions against LAMMPS.  The record is
-results/crosscheck/lammps.json (docs/crosscheck.md)."""
+"""The comparison of a LAMMPS run with grainbreak's incremental solver on the same parameters:
+stiffness as Delta -> 0, Delta_b, F_b, F after, the post-breakage branch; the rate sensitivity
+(a repeat at half the loading rate: quasi-static?) and the solver's other conventions against
+LAMMPS.  The runs and records: grainbreak.verify.lammps.runs (docs/crosscheck.md)."""
 
 from __future__ import annotations
 
@@ -10,13 +9,12 @@ import time
 
 import numpy as np
 
-from ...model.parameters import STIFFNESSES
 from ...solve.events import solve_events
 from ...solve.incremental import solve
-from ...solve.results import jsonable
-from .engine import CrosscheckError, lammps_coefficients, run_lammps
+from .engine import CrosscheckError, run_lammps
 
-__all__ = ["SOLVER_OPTIONS", "run_solver", "compare", "compare_once", "crosscheck", "dmax_for"]
+__all__ = ["SOLVER_OPTIONS", "run_solver", "compare", "compare_once", "dmax_for", "rate_sensitivity",
+           "choice_effects"]
 
 # ----------------------------------------------------------------------------------------------
 # the comparison
@@ -116,72 +114,17 @@ def compare_once(p, s):
     return dmax, lmp, curve, t_solver, compare(lmp, curve, p)
 
 
-SCALED = ("secant_rel_at_breakage", "Delta_b_rel", "F_b_rel", "F_after_rel", "drop_rel", "post_rel_rms")
-
-
-def crosscheck(p, settings):
-    """The full record of results/crosscheck/lammps.json for parameters p (model.parameters.resolve)
-    and the crosscheck settings of the config (validated, defaults filled: grainbreak.config)."""
-    s = dict(settings)
-    dmax, lmp, curve, t_solver, cmp_ = compare_once(p, s)
-    times = [t_solver]
-    for _ in range(4):  # the solver is fast: time it five times and report the best
-        times.append(run_solver(p, dmax=dmax, steps=s["solver_steps"])[1])
-    t_ev = []
-    for _ in range(5):
-        t = time.perf_counter()
-        solve_events(p, dmax=dmax, rotations="free", broken_tension="none")
-        t_ev.append(time.perf_counter() - t)
-    rate = None
-    if s["rate_check"]:
-        lmp2 = run_lammps(p, dmax=dmax, **dict(s, loading_steps=2 * s["loading_steps"]))
-        rate = _rate_sensitivity(lmp, lmp2)
-    scaling = None
-    f = s["scaling_factor"]
-    if f:
-        # every stiffness x f: Delta/R / f at the same forces; a geometric difference scales with it
-        ps = dict(p, **{k: p[k] * f for k in STIFFNESSES})
-        cs = compare_once(ps, s)[4]
-        scaling = {"stiffness_factor": f,
-                   "differences": {k: [cmp_.get(k), cs.get(k)] for k in SCALED},
-                   "ratio": {k: (cmp_[k] / cs[k] if cs.get(k) else None) for k in SCALED if k in cmp_}}
-    rec = {
-        "what": "the six-disc assembly in LAMMPS against grainbreak.solver on the same parameters",
-        "lammps_version": lmp["version"],
-        "parameters": p,
-        "settings": s,
-        "mapping": {k: {"value": v[0], "formula": v[1], "meaning": v[2]} for k, v in lammps_coefficients(p).items()},
-        "solver_options": SOLVER_OPTIONS,
-        "dmax": dmax,
-        "lammps": {k: lmp[k] for k in ("breakage", "dt", "period", "mass", "velocity", "steps",
-                                         "lateral_force_max", "lateral_cap")},
-        "lammps_curve": [[q["Delta"], q["F"], q["kind"]] for q in lmp["points"]],
-        "solver": {"breakage": {k: v for k, v in (curve.breakage or {}).items()},
-                   "lateral_cap_reached": bool(np.any(curve.capped_lateral)),
-                   "base_contacts_in_tension": bool(np.any(curve.forces[:, 3:5, 0] > 0))},
-        "solver_curve": [[float(d), float(f_)] for d, f_ in zip(curve.Delta_push, curve.F)],
-        "comparison": cmp_,
-        "rate_sensitivity": rate,
-        "scaling": scaling,
-        "wall_time_s": {"lammps": lmp["wall_s"], "lammps_run_only": lmp["run_s"],
-                        "solver_fixed_step": min(times), "solver_event_path": min(t_ev)},
-    }
-    rec["speed_ratio"] = {"lammps_over_solver": lmp["wall_s"] / min(times),
-                          "lammps_over_event_path": lmp["wall_s"] / min(t_ev)}
-    rec["lateral_cap_reached_in_lammps"] = lmp["lateral_force_max"] >= lmp["lateral_cap"]
-    rec["choice_effects"] = _choice_effects(p, dmax, s["solver_steps"], lmp["breakage"])
-    return jsonable(rec)
-
-
-def _rate_sensitivity(a, b):
-    """How much the result moves when the loading is twice as slow (quasi-static check)."""
+def rate_sensitivity(a_breakage, a_curve, b_breakage, b_curve):
+    """How much the result moves when the loading is twice as slow (quasi-static check): breakage
+    numbers, and the largest difference of the two curves (a_curve, b_curve: [Delta, F, kind] points)
+    away from the drop, over F_b."""
     out = {}
-    la, lb = a["breakage"], b["breakage"]
+    la, lb = a_breakage, b_breakage
     if la and lb:
         for k in ("Delta_b", "F_b", "F_after"):
             out[f"{k}_rel"] = _rel(la[k], lb[k])
-    pa = [(q["Delta"], q["F"]) for q in a["points"] if q["kind"] == "step"]
-    pb = [(q["Delta"], q["F"]) for q in b["points"] if q["kind"] == "step"]
+    pa = [(q[0], q[1]) for q in a_curve if q[2] == "step"]
+    pb = [(q[0], q[1]) for q in b_curve if q[2] == "step"]
     if pa and pb:
         Da, Fa = np.array(pa).T
         Db, Fb = np.array(pb).T
@@ -194,7 +137,7 @@ def _rate_sensitivity(a, b):
     return out
 
 
-def _choice_effects(p, dmax, steps, lb):
+def choice_effects(p, dmax, steps, lb):
     """F after breakage of the solver under each of the conventions LAMMPS fixes, against LAMMPS."""
     out = []
     for bh in ("breakage", "reference"):

@@ -54,13 +54,13 @@ import time
 
 import numpy as np
 
-from ...core.errors import NumericalError, Unavailable
-from ...model.geometry import CONTACTS, DISC_CENTRES, SQRT3
+from ...model.geometry import DISC_CENTRES, SQRT3
+from .errors import CrosscheckError, CrosscheckUnavailable
+from .probe import BONDS, CELL_DISC, Probe, criterion_values, lateral_force
 
 __all__ = ["CrosscheckUnavailable", "CrosscheckError", "import_lammps", "lammps_version", "lammps_coefficients",
            "criterion_values", "run_lammps", "lateral_force", "BONDS"]
 
-BONDS = tuple(c for c in CONTACTS if c.kind == "bond")
 LIBMPI = "libmpi.so.12"
 #: LAMMPS atom type of each disc: 1 = grain (2, 3, 4), 2 = base (1), 3 = lateral (5, 6)
 ATOM_TYPE = {1: 2, 2: 1, 3: 1, 4: 1, 5: 3, 6: 3}
@@ -69,14 +69,6 @@ UNBREAKABLE = 1e30
 def _f(x):
     """A number for a LAMMPS command: the shortest repr of the float (round-trips exactly)."""
     return repr(float(x))
-
-
-class CrosscheckUnavailable(Unavailable):
-    """LAMMPS (or the MPI library it links) cannot be loaded."""
-
-
-class CrosscheckError(NumericalError):
-    """The LAMMPS run went wrong (lost atoms, no breakage where the solver has one, ...)."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -216,72 +208,13 @@ def _setup(lmp, p, density):
     L("velocity all set 0.0 0.0 0.0")
     L("compute bforce all bond/local b5 b6 b7")
     L("compute batoms all property/local batom1 batom2")
-
-
-class _Probe:
-    """Reads the state the driver needs from LAMMPS after each increment."""
-
-    def __init__(self, lmp, p):
-        self.lmp, self.p = lmp, p
-        from lammps import LMP_STYLE_GLOBAL, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY, LMP_TYPE_VECTOR
-
-        self.G, self.Lo, self.A, self.V = LMP_STYLE_GLOBAL, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY, LMP_TYPE_VECTOR
-        self.y4_0 = DISC_CENTRES[4][1] * SQRT3 * p["R"]
-        self.Kb = p["k1m"] * p["R"] ** 2
-
-    def atoms(self):
-        n = self.lmp.extract_global("nlocal")
-        if n != 6:
-            raise CrosscheckError(f"LAMMPS lost atoms: {n} of 6 left (unstable time step?)")
-        ids = np.array(self.lmp.numpy.extract_atom("id")[:n])
-        order = np.argsort(ids)
-        x = np.array(self.lmp.numpy.extract_atom("x")[:n])[order]
-        q = np.array(self.lmp.numpy.extract_atom("quat")[:n])[order]
-        theta = 2.0 * np.arctan2(q[:, 3], q[:, 0])   # rotation about z (2D)
-        if not np.all(np.isfinite(x)):
-            raise CrosscheckError("LAMMPS positions are not finite (unstable time step?)")
-        return {i + 1: x[i, :2] for i in range(6)}, {i + 1: float(theta[i]) for i in range(6)}
-
-    def state(self, bonded):
-        x, th = self.atoms()
-        Delta = self.y4_0 - float(x[4][1])
-        F = float(self.lmp.extract_fix("hold4", self.G, self.V, 1))
-        out = {"Delta": Delta, "F": F, "x": x, "theta": th}
-        if bonded:
-            out["bonds"] = self.bonds(x, th)
-        return out
-
-    def bonds(self, x, th):
-        f = self.lmp.numpy.extract_compute("bforce", self.Lo, self.A)
-        ab = self.lmp.numpy.extract_compute("batoms", self.Lo, self.A)
-        if f is None or ab is None or len(f) != len(BONDS):
-            raise CrosscheckError(f"expected {len(BONDS)} bonds, LAMMPS reports {0 if f is None else len(f)}")
-        f, ab = np.atleast_2d(np.array(f)), np.atleast_2d(np.array(ab)).astype(int)
-        res = {}
-        for c in BONDS:
-            row = [k for k in range(len(ab)) if {ab[k, 0], ab[k, 1]} == {c.a, c.b}]
-            if len(row) != 1:
-                raise CrosscheckError(f"bond {c.name} not found in LAMMPS's bond list")
-            k = row[0]
-            d = x[c.a] - x[c.b]
-            n = d / np.linalg.norm(d)
-            t = np.array([n[1], -n[0]])
-            sign = -1.0 if ab[k, 0] == c.a else 1.0   # the vector is the force on the bond's first atom
-            Fn = sign * float(f[k, :2] @ n)            # tension positive (contact.py)
-            Fs = sign * float(f[k, :2] @ t)
-            M = self.Kb * (th[c.a] - th[c.b])
-            res[c.name] = (Fn, Fs, M)
-        return res
-
-
-def criterion_values(bonds, p):
-    """g = value / strength - 1 of each criterion at each bond (met when g >= 0), Sec. 2.2."""
-    out = {}
-    for name, (Fn, Fs, M) in bonds.items():
-        out[(name, "tension")] = Fn / p["C_N"] - 1.0
-        out[(name, "shear")] = abs(Fs) / p["C_S"] - 1.0
-        out[(name, "moment")] = abs(M) / p["M_C"] - 1.0
-    return out
+    # disc 3's cell: sum l (x) f over its contacts, LAMMPS's per-atom virial of the pair and bond terms
+    # (passive; current at the last step of every run, where thermo output is made: probe.py)
+    L(f"group cell id {CELL_DISC}")
+    L("compute cellstress cell stress/atom NULL pair bond")
+    L("compute cellsum cell reduce sum c_cellstress[1] c_cellstress[2] c_cellstress[4]")
+    L("thermo_style custom step c_cellsum[1] c_cellsum[2] c_cellsum[3]")
+    L("thermo 0")
 
 
 def run_lammps(p, *, dmax, loading_steps, checks, relax_steps, timestep_fraction, cundall_damping,
@@ -301,7 +234,7 @@ def run_lammps(p, *, dmax, loading_steps, checks, relax_steps, timestep_fraction
         lmp.command(f"fix damp mobile damping/cundall {_f(cundall_damping)} {_f(cundall_damping)}")
         lmp.command(f"velocity driven set 0.0 {_f(-v)} 0.0")
         lmp.command("run 0")
-        probe = _Probe(lmp, p)
+        probe = Probe(lmp, p)
         per = max(1, loading_steps // checks)
         pts, done, bonded, breakage = [], 0, True, None
         t_run = 0.0
@@ -323,7 +256,7 @@ def run_lammps(p, *, dmax, loading_steps, checks, relax_steps, timestep_fraction
             done += n
             s = probe.state(bonded)
             lateral_max = max(lateral_max, lateral_force(s, p))
-            rec = {"Delta": s["Delta"], "F": s["F"], "steps": done, "kind": "step"}
+            rec = {"Delta": s["Delta"], "F": s["F"], "steps": done, "kind": "step", "cell_sum_lf": s["cell_sum_lf"]}
             if bonded:
                 g = criterion_values(s["bonds"], p)
                 gmax = max(g.values())
@@ -340,7 +273,8 @@ def run_lammps(p, *, dmax, loading_steps, checks, relax_steps, timestep_fraction
                     lmp.command("velocity driven set 0.0 0.0 0.0")
                     run(relax_steps, setup=True)
                     sa = probe.state(False)
-                    pts.append({"Delta": sa["Delta"], "F": sa["F"], "steps": done, "kind": "after"})
+                    pts.append({"Delta": sa["Delta"], "F": sa["F"], "steps": done, "kind": "after",
+                                "cell_sum_lf": sa["cell_sum_lf"]})
                     lmp.command(f"velocity driven set 0.0 {_f(-v)} 0.0")
                     breakage = {"Delta_b": rec["Delta"], "F_b": rec["F"], "F_after": sa["F"],
                                 "contact": first[0], "criterion": first[1],
@@ -358,13 +292,3 @@ def run_lammps(p, *, dmax, loading_steps, checks, relax_steps, timestep_fraction
                 "version": int(lmp.version())}
     finally:
         lmp.close()
-
-
-def lateral_force(s, p):
-    """Compressive force kL (du)^L of the lateral springs, from LAMMPS's overlaps (the cap check)."""
-    R, x = p["R"], s["x"]
-    out = 0.0
-    for a, b in ((5, 3), (6, 2)):
-        overlap = 2 * R - float(np.linalg.norm(x[a] - x[b]))
-        out = max(out, p["kL"] * max(overlap, 0.0))
-    return out
