@@ -20,7 +20,7 @@ from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
 from grainbreak.paper.printed import USED as PRINTED_USED
 from grainbreak.paper.transcription import validate_paper
-from grainbreak.verify.lammps.runs import BASE_SETTINGS, REPEAT_SETTINGS
+from grainbreak.verify.lammps.settings import BASE_SETTINGS, REPEAT_SETTINGS
 
 
 def refuse(exc):
@@ -105,8 +105,10 @@ STUDIES = sorted(config["studies"])
 #: the caption templates (workflow/report/) and the captions the rule `captions` renders from them
 #: with the build's numbers; report() takes a caption path relative to the rule file (workflow/rules/)
 CAPTION_TEMPLATES = ("fig5", "sec3", "errata", "study", "work_precision")
-CAPTIONS = {name: f"results/captions/{name}.rst"
-            for name in ("fig5", "fig6", "fig7", "errata", "work_precision", "studies")}
+CAPTIONS = {
+    name: f"results/captions/{name}.rst"
+    for name in ("fig5", "fig6", "fig7", "errata", "work_precision", "studies")
+}
 
 
 def caption(name):
@@ -125,7 +127,7 @@ def study_chunks(wildcards):
 
 def study_config(wildcards):
     """What a study's jobs read: its entry, the model, its base set; the solver where its route is
-    not the closed form, Sec. 3 where it draws stress-strain curves."""
+    not the closed form (its rotations), Sec. 3 where it draws stress-strain curves."""
     st = config["studies"][wildcards.study]
-    extra = (("solver",) if st["route"] != "closed" else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
+    extra = (("solver.rotations",) if st["route"] != "closed" else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
     return job_config(*MODEL, f"studies.{wildcards.study}", *extra, sets=[st["base"]])

@@ -22,15 +22,11 @@ from ...solve.events import solve_events
 from ...solve.results import jsonable
 from .compare import SOLVER_OPTIONS, choice_effects, compare_once, rate_sensitivity, run_solver
 from .engine import lammps_coefficients, run_lammps
+from .settings import BASE_SETTINGS, REPEAT_SETTINGS
 
 __all__ = ["BASE_SETTINGS", "REPEAT_SETTINGS", "SCALED", "base_settings", "base_run", "cell_stress", "repeats",
            "crosscheck"]
 
-#: the crosscheck settings the base run reads (config `crosscheck`)
-BASE_SETTINGS = ("dmax_over_delta_b", "loading_steps", "checks", "relax_steps", "timestep_fraction",
-                 "cundall_damping", "density", "solver_steps")
-#: and those of the repeats
-REPEAT_SETTINGS = ("rate_check", "scaling_factor")
 #: the differences whose scaling with the stiffness the geometric check reports
 SCALED = ("secant_rel_at_breakage", "Delta_b_rel", "F_b_rel", "F_after_rel", "drop_rel", "post_rel_rms")
 #: the points compared in the cell-stress check: (name, LAMMPS point kind, solver breakage index)
