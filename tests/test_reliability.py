@@ -59,10 +59,12 @@ def test_manifest_lists_every_file(clean_build):
     for rel, entry in man["not_reproducible"].items():
         assert entry == {"reproducible": False, "why": manifest.exception_reason(rel)}
         assert "sha256" not in entry
-    # the named exceptions (names or patterns) are the timing files, and the build makes all of them but
-    # those of a script (pipeline.json) and of the optional target crosscheck (lammps.json)
-    optional = {"benchmarks/pipeline.json", "crosscheck/lammps.json"}
-    made = {p for p in manifest.NOT_REPRODUCIBLE if any(fnmatch.fnmatchcase(rel, p) for rel in man["not_reproducible"])}
+    # the named exceptions (names or patterns: a * stands for a parameter set or a study) are the timing
+    # files, and the build makes all of them but those of a script (pipeline.json), of the optional target
+    # crosscheck (lammps_timing.json) and of Snakemake's report (made on request)
+    optional = {"benchmarks/pipeline.json", "crosscheck/lammps_timing.json", "snakemake_report.*"}
+    made = {pattern for pattern in manifest.NOT_REPRODUCIBLE
+            if any(fnmatch.fnmatchcase(rel, pattern) for rel in man["not_reproducible"])}
     assert made == set(manifest.NOT_REPRODUCIBLE) - optional
     # the study jobs' usage records (time, memory): one per chunk and one per merge, timings
     assert {"benchmarks/studies/alpha_beta_map/chunk_0.json", "benchmarks/studies/alpha_beta_map/chunk_1.json",

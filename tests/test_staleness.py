@@ -154,7 +154,7 @@ def _edits(cfg):
 
     out = [("paper_constants", scale("paper_constants", "R")),
            ("choices", put("choices", "mu_m", value=0.03)),
-           ("solver", put("solver", "steps", value=210)),
+           ("solver", put("solver", "dmax_over_delta_b", value=1.7)),
            ("sec3", put("sec3", "contacts_per_particle", value=6)),
            ("crosscheck", put("crosscheck", "checks", value=500)),
            ("figures.fig5", put("figures", "fig5", "delta_max_over_delta_b", value=1.3)),
@@ -178,7 +178,7 @@ def test_every_config_edit_reruns_exactly_the_jobs_that_read_it(built):
     raw["benchmarks"].setdefault("seed", 0)
     raw["benchmarks"].setdefault("stress_test_n", 2000)
     raw["benchmarks"].setdefault("throughput_n", 1000000)
-    raw["solver"].setdefault("steps", 200)
+    raw["solver"].setdefault("dmax_over_delta_b", 1.6)
     raw["sec3"].setdefault("contacts_per_particle", 4)
     raw["crosscheck"].setdefault("checks", 400)
     for n in raw["studies"]:

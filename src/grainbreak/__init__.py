@@ -9,13 +9,14 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
                report_html (the errata report), site (results/report.html), offline (MathML at build
-               time, the scan for external loads), studies (parameter studies), manifest
-               (reproducible bytes, the one list of timing files)
+               time, the scan for external loads), captions (every caption in words, for Snakemake's
+               report and the page), studies (parameter studies), manifest (reproducible bytes, the
+               one list of timing files)
     audit      check (driver), references, compare, correction, context, indices, numeric (the
                equation check); conventions, parameters, sec3, impact, claims; mechanics,
                micropolar, mechanics_impact (the breakage step and Sec. 3 as mechanics); entry
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
-               (engine, compare: the LAMMPS cross-check)
+               (our DEM: engine, probe, errors; compare, runs, sets: the cross-check)
     generated  loader (a job's generated module), keys (what produced it), cache (derived, mpmath,
                printed modules)
     paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)

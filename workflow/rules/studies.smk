@@ -33,7 +33,12 @@ rule study_merge:
         csv="results/studies/{study}/data.csv",
         summary="results/studies/{study}/summary.json",
         pdf="results/studies/{study}/figure.pdf",
-        png="results/studies/{study}/figure.png",
+        png=report(
+            "results/studies/{study}/figure.png",
+            caption=caption("studies"),
+            category="Parameter studies",
+            subcategory="{study}",
+        ),
         # the merge is the serial part of a chunked study: its time and memory (timing file)
         usage="results/benchmarks/studies/{study}/merge.json",
     log:

@@ -44,8 +44,8 @@ from .choices import OMEGA_AT_FACTOR
 from .geometry import CONTACTS
 from .route import contact_displacements, contact_stiffness, states
 
-__all__ = ["cell_area", "contact_displacements", "disc3_view", "element", "along_curve", "closed_form_path",
-           "gauge_2", "kappa_elastic", "fabric_stress"]
+__all__ = ["cell_area", "contact_displacements", "disc3_view", "element", "along_curve", "along_events",
+           "closed_form_path", "gauge_2", "kappa_elastic", "fabric_stress"]
 
 
 def cell_area(sec3, R):
@@ -191,9 +191,42 @@ def along_curve(curve, sec3):
     return out
 
 
-def closed_form_path(p, sec3, res):
+def along_events(path, sec3, per_segment=0):
+    """element() along an event-driven path (grainbreak.solve.events.EventPath): exact at every event
+    point, from the path's own state (disc 3's displacement, every contact's forces); with
+    per_segment > 0 also at that many equally spaced points inside each segment between two points of
+    different Delta, where q and the forces are affine in Delta (the contact modes are fixed), so the
+    state there is exact too.  The breakage point appears twice (before / after re-equilibration).
+    Returns (points, index): index[k] is the position in points of the path's k-th point."""
+    p = path.params
+    names = list(path.q_names)
+    ix, iy = names.index("ux3"), names.index("uy3")
+    out, index = [], []
+
+    def at(D, q, f, broken):
+        forces = {c: tuple(float(v) for v in f[k]) for k, c in enumerate(path.contacts)}
+        qd = dict(zip(names, (float(x) for x in q)))
+        disp = {d: (qd.get(f"ux{d}", 0.0), qd.get(f"uy{d}", 0.0), qd.get(f"w{d}", 0.0)) for d in range(1, 7)}
+        disp[4] = (0.0, -float(D), qd.get("w4", 0.0))
+        out.append(element(p, sec3, float(q[ix]), float(q[iy]), forces, bool(broken), float(D),
+                           total=contact_displacements(disp, p["R"])))
+
+    D, Q, Fc, B = path.Delta_push, path.q, path.forces, path.broken
+    for k in range(len(D)):
+        if k and per_segment and D[k] > D[k - 1]:
+            for j in range(1, per_segment + 1):
+                w = j / (per_segment + 1)
+                at(D[k - 1] + w * (D[k] - D[k - 1]), Q[k - 1] + w * (Q[k] - Q[k - 1]),
+                   Fc[k - 1] + w * (Fc[k] - Fc[k - 1]), B[k])
+        index.append(len(out))
+        at(D[k], Q[k], Fc[k], B[k])
+    return out, index
+
+
+def closed_form_path(p, sec3, res, per_segment=0):
     """The paper's route (closed form; grainbreak.model.route.states) through the element: the elastic
-    rise, and at Delta_b the post-breakage springs at the same displacements plus the energy-balance
-    rotations of (38).  res: a closedform.Breakage."""
+    rise (per_segment points inside it), and at Delta_b the post-breakage springs at the same
+    displacements plus the energy-balance rotations of (38).  res: a closedform.Breakage.  Points: the
+    origin, the rise, Delta_b before and after breakage."""
     return [element(p, sec3, -st["u"], st["v"], st["forces"], st["broken"], st["Delta_push"], total=st["total"])
-            for st in states(p, res)]
+            for st in states(p, res, per_segment)]

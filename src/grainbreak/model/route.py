@@ -32,8 +32,9 @@ def contact_stiffness(c, broken, p):
     return tuple(p[k] if k else 0.0 for k in STIFFNESS[(c.kind, stage(broken))])
 
 
-def states(p, res):
-    """The three points of the paper's route: origin, just before and just after breakage.
+def states(p, res, per_segment=0):
+    """The points of the paper's route: the origin, per_segment points inside the (linear) rise, just
+    before and just after breakage.
 
     res: a closedform.Breakage with Delta_b.  Each point: Delta_push, broken, theta, u, v, disp (disc
     displacements), total (every contact's (du_n, du_s, dw) as the route counts them: translations
@@ -42,7 +43,8 @@ def states(p, res):
         return []
     R = p["R"]
     out = []
-    for D_push, broken in ((0.0, False), (res.Delta_b, False), (res.Delta_b, True)):
+    rise = [(res.Delta_b * j / (per_segment + 1), False) for j in range(per_segment + 1)]
+    for D_push, broken in rise + [(res.Delta_b, False), (res.Delta_b, True)]:
         D = -D_push
         u, v = res.K1e * D, res.K2e * D
         th = (res.theta_b or 0.0) if broken else 0.0
