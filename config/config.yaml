@@ -56,6 +56,7 @@ figures:
 solver:
   rotations: free # boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)
   dmax_over_delta_b: 1.6 # final push of Figs. 6, 7 as a multiple of the closed-form breakage displacement
+  steps: 200 # the incremental solver's load steps where its energy bookkeeping is used (energy released)
 
 # Sec. 3 homogenization: what the paper leaves open in (44)-(56) (grainbreak.homogenization).
 sec3:

@@ -518,6 +518,14 @@ $defs:
         maximum: 10
         title: Dmax Over Delta B
         type: number
+      steps:
+        default: 200
+        description: load steps of the incremental solver where its energy bookkeeping is needed (the energy released
+          at breakage in the errata report)
+        maximum: 100000
+        minimum: 1
+        title: Steps
+        type: integer
     title: Solver
     type: object
   Study:

@@ -207,6 +207,8 @@ class Solver(Section):
 
     rotations: Choice(ROTATIONS, "boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)") = "free"
     dmax_over_delta_b: Num("final push / the closed-form breakage displacement", 1, 10, lo_open=True) = 1.6
+    steps: Num("load steps of the incremental solver where its energy bookkeeping is needed (the energy "
+               "released at breakage in the errata report)", 1, 100000, integer=True) = 200
 
 
 class Sec3(Section):

@@ -193,7 +193,7 @@ def plot_sec3(data, pdf_path, png_path):
             ins.tick_params(labelsize=5.5)
             ins.axhline(0, color="0.8", lw=0.5)
             ins.set_xlim(0, xmax * 1.04)
-            vx.set_xlabel(f"−ε₂ = −u_y(3)/{gauge} (‰), axial compressive strain at disc 3")
+            vx.set_xlabel(f"−ε₂ = −u_y(3)/{gauge} (‰), axial strain at disc 3", fontsize=8)
             vx.legend(fontsize=6.5, loc="upper left")
     axes[0, 0].set_xlim(0, xmax * 1.04)
     axes[0, 0].set_ylim(bottom=0)
