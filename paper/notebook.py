@@ -151,7 +151,8 @@ display(table(["claim", "derived", "printed"],
 # %% [markdown]
 # ## 5. Figures 5-7
 #
-# Fig. 5: force against displacement of disc 4, derived and printed formulas.
+# Fig. 5: force against displacement of disc 4: the derived and the printed closed forms, the exact
+# event path of the solver, and our DEM (LAMMPS) simulation of the same assembly, with their differences.
 
 # %%
 display(Image(filename=str(RESULTS / "figures" / "fig5.png")))
