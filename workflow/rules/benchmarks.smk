@@ -7,6 +7,8 @@ rule mp_reference:
         "results/derivation/closed_form_mp.py",
     log:
         "results/logs/mp_reference.log",
+    benchmark:
+        "results/benchmarks/rules/mp_reference.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -24,6 +26,8 @@ rule work_precision:
         json="results/benchmarks/work_precision.json",
     log:
         "results/logs/work_precision.log",
+    benchmark:
+        "results/benchmarks/rules/work_precision.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -51,6 +55,8 @@ rule fig_work_precision:
         png="results/benchmarks/work_precision.png",
     log:
         "results/logs/fig_work_precision.log",
+    benchmark:
+        "results/benchmarks/rules/fig_work_precision.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -68,6 +74,8 @@ rule stress_test:
         timing="results/benchmarks/stress_test_timing.json",
     log:
         "results/logs/stress_test.log",
+    benchmark:
+        "results/benchmarks/rules/stress_test.tsv"
     conda:
         "../envs/grainbreak.yaml"
     threads: 2

@@ -11,14 +11,15 @@ from snakemake.utils import update_config
 # installed (each script puts ../../src first on sys.path, see workflow/scripts/).
 sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
-from grainbreak.audit.claims import load_claims
-from grainbreak.config.validate import validate_config
+# Everything imported here is light (no sympy, no numpy, no pydantic unless the config changed):
+# the workflow is parsed at every `snakemake` invocation, a no-op included.
+from grainbreak.audit.claims_file import load_claims
 from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
-from grainbreak.core.imports import closure
+from grainbreak.core.imports import SRC, closure
+from grainbreak.core.memo import WORKFLOW_MEMO, Memo, digest, file_digest, tree_digest
 from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
-from grainbreak.paper.printed import USED as PRINTED_USED
-from grainbreak.paper.transcription import validate_paper
+from grainbreak.paper.files import PRINTED_USED, validate_paper
 
 
 def refuse(exc):
@@ -33,6 +34,8 @@ def refuse(exc):
 # one that is a YTE template is refused here (README, "what happens when").  The validated config
 # (grainbreak.config: types, ranges, defaults declared once, in grainbreak.config.schema) replaces
 # `config`, with every default filled in.
+MEMO = Memo(WORKFLOW_MEMO)
+SOURCE_DIGEST = tree_digest(SRC)  # every module of src/ (names and contents)
 CONFIG_FILE = "config/config.yaml"
 CLI_CONFIG_FILES = [str(f) for f in (workflow.overwrite_configfiles or [])]
 CONFIG_LABEL = " + ".join([CONFIG_FILE] + CLI_CONFIG_FILES)
@@ -46,14 +49,24 @@ try:
     if not isinstance(_raw, dict):
         raise ConfigError(f"{CONFIG_FILE}: top level must be a mapping")
     update_config(_raw, dict(config))  # --configfile / --config values win, as with `configfile:`
-    _validated = validate_config(_raw, CONFIG_LABEL)
+    # The validation is a function of the merged config and of the code: memoized under their hash
+    # (grainbreak.core.memo, in .snakemake/grainbreak/), so that a no-op run does not import the
+    # validator; any edit of the config or of src/ validates again.
+    _key = digest(SOURCE_DIGEST, json.dumps(_raw, sort_keys=True, default=repr))
+    _validated = MEMO.get("config", _key)
+    if _validated is None:
+        from grainbreak.config.validate import validate_config
+
+        _validated = json.loads(json.dumps(validate_config(_raw, CONFIG_LABEL)))
+        MEMO.put("config", _key, _validated)
     config.clear()
     config.update(_validated)
 except GrainbreakError as exc:
     refuse(exc)
 
 PAPER = "paper"
-try:  # the transcription: every file parses (restricted parser, no eval), before any job
+try:  # the transcription: every file's shape and every formula's grammar (grainbreak.paper.files,
+    # no sympy: the full parse runs in the jobs), before any job
     validate_paper(PAPER)
     load_claims(PAPER)
 except GrainbreakError as exc:
@@ -62,8 +75,15 @@ except GrainbreakError as exc:
 
 def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
-    directly or not (grainbreak.core.imports: read from the imports, never typed by hand)."""
-    return closure([os.path.join(workflow.basedir, "workflow", "scripts", script)])
+    directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
+    Memoized under the hash of src/ and of the script (reading the imports parses every module)."""
+    path = os.path.join(workflow.basedir, "workflow", "scripts", script)
+    key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
+    files = MEMO.get("code", key)
+    if files is None:
+        files = closure([path])
+        MEMO.put("code", key, files)
+    return files
 
 
 def job_config(*paths, sets=()):

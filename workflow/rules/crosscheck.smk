@@ -9,6 +9,8 @@ rule crosscheck_lammps:
         "results/crosscheck/lammps.json",
     log:
         "results/logs/crosscheck_lammps.log",
+    benchmark:
+        "results/benchmarks/rules/crosscheck_lammps.tsv"
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -30,6 +32,8 @@ rule crosscheck_figure:
         png="results/crosscheck/lammps.png",
     log:
         "results/logs/crosscheck_figure.log",
+    benchmark:
+        "results/benchmarks/rules/crosscheck_figure.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -8,6 +8,8 @@ rule derive:
         code="results/derivation/closed_form.py",
     log:
         "results/logs/derive.log",
+    benchmark:
+        "results/benchmarks/rules/derive.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -26,6 +28,8 @@ rule printed_closed_form:
         code="results/paper/printed_closed_form.py",
     log:
         "results/logs/printed_closed_form.log",
+    benchmark:
+        "results/benchmarks/rules/printed_closed_form.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -9,6 +9,8 @@ rule check_equations:
         "results/errata/checks.json",
     log:
         "results/logs/check_equations.log",
+    benchmark:
+        "results/benchmarks/rules/check_equations.tsv"
     priority: 10  # on the critical path of a cold build: start it as soon as the derivation is there
     conda:
         "../envs/grainbreak.yaml"
@@ -27,6 +29,8 @@ rule check_claims:
         "results/errata/claims.json",
     log:
         "results/logs/check_claims.log",
+    benchmark:
+        "results/benchmarks/rules/check_claims.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -48,6 +52,8 @@ rule errata_impact:
         "results/errata/impact.json",
     log:
         "results/logs/errata_impact.log",
+    benchmark:
+        "results/benchmarks/rules/errata_impact.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -75,6 +81,8 @@ rule errata_report:
         html="results/errata/errata.html",
     log:
         "results/logs/errata_report.log",
+    benchmark:
+        "results/benchmarks/rules/errata_report.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -8,6 +8,8 @@ rule fig5_data:
         "results/data/fig5.json",
     log:
         "results/logs/fig5_data.log",
+    benchmark:
+        "results/benchmarks/rules/fig5_data.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -28,6 +30,8 @@ rule fig5:
         png="results/figures/fig5.png",
     log:
         "results/logs/fig5.log",
+    benchmark:
+        "results/benchmarks/rules/fig5.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -44,6 +48,8 @@ rule sec3_data:
         "results/data/{fig}.json",
     log:
         "results/logs/sec3_data_{fig}.log",
+    benchmark:
+        "results/benchmarks/rules/sec3_data_{fig}.tsv"
     wildcard_constraints:
         fig="fig6|fig7",
     conda:
@@ -70,6 +76,8 @@ rule fig6:
         png="results/figures/fig6.png",
     log:
         "results/logs/fig6.log",
+    benchmark:
+        "results/benchmarks/rules/fig6.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -86,6 +94,8 @@ rule fig7:
         png="results/figures/fig7.png",
     log:
         "results/logs/fig7.log",
+    benchmark:
+        "results/benchmarks/rules/fig7.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

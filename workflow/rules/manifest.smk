@@ -8,6 +8,8 @@ rule manifest:
         "results/manifest.json",
     log:
         "results/logs/manifest.log",
+    benchmark:
+        "results/benchmarks/rules/manifest.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -13,6 +13,8 @@ rule notebook:
         html="results/notebook/notebook.html",
     log:
         "results/logs/notebook.log",
+    benchmark:
+        "results/benchmarks/rules/notebook.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

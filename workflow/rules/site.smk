@@ -13,6 +13,8 @@ rule site:
         "results/report.html",
     log:
         "results/logs/site.log",
+    benchmark:
+        "results/benchmarks/rules/site.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -7,6 +7,8 @@ rule study_chunk:
         "results/studies/{study}/chunks/{chunk}.json",
     log:
         "results/logs/studies/{study}_{chunk}.log",
+    benchmark:
+        "results/benchmarks/rules/studies/{study}_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
     conda:
@@ -33,6 +35,8 @@ rule study_merge:
         png="results/studies/{study}/figure.png",
     log:
         "results/logs/studies/{study}_merge.log",
+    benchmark:
+        "results/benchmarks/rules/studies/{study}_merge.tsv"
     conda:
         "../envs/grainbreak.yaml"
     resources:

@@ -1,4 +1,6 @@
-"""Rule check_equations: every printed equation item against the derivation (sympy)."""
+"""Rule check_equations: every printed equation item against the derivation (sympy), incrementally:
+only the items whose inputs changed are checked again (grainbreak.audit.incremental; the cache is in
+.snakemake/grainbreak/, outside results/)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -9,19 +11,18 @@ start(snakemake)  # the rule's log
 
 import os
 
-from grainbreak.audit.check import run
-from grainbreak.audit.conventions import extra_entries
+from grainbreak.audit.incremental import LAST_RUN, audit
 from grainbreak.core.jsonio import write_json
-from grainbreak.paper import transcription
-from grainbreak.symbolic import derivation
+from grainbreak.core.memo import WORKFLOW_MEMO, Memo
 
 paper_dir = os.path.dirname(os.path.abspath(snakemake.input.symbols))
-eqs = transcription.load_equations(paper_dir)
-derived = derivation.load(snakemake.input.derivation)
-entries = run(eqs, derived, transcription.load_symbols(paper_dir))
-entries += extra_entries(derived)
+memo = Memo(WORKFLOW_MEMO)
+result = audit(paper_dir, snakemake.input.derivation, memo, prune=True)
 write_json(snakemake.output[0], {
-    "entries": [e.to_dict() for e in entries],
-    "transcription_notes": {eid: eq.transcription_notes for eid, eq in eqs.items()},
-    "equations_latex": {eid: eq.latex.strip() for eid, eq in eqs.items()},
+    "entries": result.entries,
+    "transcription_notes": {eid: eq.transcription_notes for eid, eq in result.equations.items()},
+    "equations_latex": {eid: eq.latex.strip() for eid, eq in result.equations.items()},
 })
+# what was checked again (not part of results/: a cache-hit count would differ between builds)
+memo.put(LAST_RUN, "check_equations", {"checked": result.checked, "from_cache": result.cached,
+                                       "seconds": round(result.seconds, 3)})

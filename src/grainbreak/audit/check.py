@@ -15,14 +15,16 @@ from __future__ import annotations
 import sympy as sp
 
 from ..paper import units
+from ..symbolic.parsing import parse
 from .compare import exact_equal, num_diff, prepare
 from .context import Context
 from .correction import search_correction
+from .edits import to_dicts
 from .entry import STATUSES, Entry
 from .numeric import N_POINTS, REL_TOL
-from .references import REFERENCES
+from .references import REFERENCES, reads
 
-__all__ = ["STATUSES", "check_item", "run", "dimension"]
+__all__ = ["STATUSES", "check_item", "run", "dimension", "printed_tree"]
 
 
 def dimension(item, ctx):
@@ -42,25 +44,52 @@ def dimension(item, ctx):
         return f"inconsistent: {exc}", str(exc)
 
 
+def printed_tree(item, ctx, zero_equation=False):
+    """The printed right-hand side (or expr) parsed with evaluate=False: the tree the correction
+    edits refer to (grainbreak.audit.edits); `lhs - rhs` for the balance equations."""
+    def tree(key):
+        return parse(str(item.raw[key]), ctx.names, index_notation=item.index_notation, evaluate=False)
+
+    rhs = tree("rhs") if item.raw.get("rhs") is not None else tree("expr")
+    if zero_equation:
+        return sp.Add(tree("lhs"), sp.Mul(-1, rhs, evaluate=False), evaluate=False)
+    return rhs
+
+
 def check_item(eq, item, ctx) -> Entry:
-    printed_expr = item.rhs if item.rhs is not None else item.expr
-    builder = REFERENCES.get((eq.id, item.item))
-    if builder is not None and getattr(builder, "zero_equation", False):
-        printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
+    """The entry of one printed item.  Whatever the transcription holds, the result is an entry:
+    an item the check cannot evaluate (e.g. a scalar where an index belongs) is `inconsistent`, with
+    the reason in its evidence."""
+    ctx.seed(eq.id, item.item)
     raw = item.raw
     printed_txt = (f"{raw['lhs']} = " if raw.get("lhs") is not None else "") + str(raw.get("rhs", raw.get("expr")))
+    base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex="", corrected=None,
+                corrected_latex=None, dimension="", max_rel_diff=None, assumptions=[],
+                transcription_notes=list(eq.transcription_notes), note=item.note, method=[])
+    try:
+        return _check(eq, item, ctx, base)
+    except Exception as exc:  # noqa: BLE001  (a strange transcription is an entry, never a traceback)
+        why = " ".join(str(exc).split()) or type(exc).__name__
+        return Entry(status="inconsistent", evidence=f"the check cannot evaluate this item as transcribed "
+                     f"({type(exc).__name__}: {why})", reference="", **base)
+
+
+def _check(eq, item, ctx, base) -> Entry:
+    builder = REFERENCES.get((eq.id, item.item))
+    zero_equation = builder is not None and getattr(builder, "zero_equation", False)
+    printed_expr = item.rhs if item.rhs is not None else item.expr
+    if zero_equation:
+        printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
     names = ctx.latex_names
     shown = item.rhs if item.rhs is not None else item.expr
-    printed_tex = (f"{sp.latex(item.lhs, symbol_names=names)} = " if item.lhs is not None else "") + \
+    base["printed_latex"] = (f"{sp.latex(item.lhs, symbol_names=names)} = " if item.lhs is not None else "") + \
         sp.latex(shown, symbol_names=names)
     dim_text, dim_problem = dimension(item, ctx)
-    base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex=printed_tex, corrected=None,
-                corrected_latex=None, dimension=dim_text, max_rel_diff=None, assumptions=[],
-                transcription_notes=list(eq.transcription_notes), note=item.note, method=[])
+    base["dimension"] = dim_text
     if builder is None:
         return Entry(status="unverifiable", evidence="no reference is known for this item", reference="",
                      **base)
-    exp = builder(ctx)
+    exp = builder(ctx.view(reads(eq.id, item.item)))
     base["assumptions"] = exp.assumptions
     if exp.status:
         status = exp.status
@@ -72,7 +101,7 @@ def check_item(eq, item, ctx) -> Entry:
     cmp_mode = "zero" if mode == "index-zero" else ("equal" if mode in ("index", "equal") else mode)
     pc, ec, problems = prepare(exp, item, ctx, eq.id, printed_expr)
     d = num_diff(pc, ec, ctx, "index-zero" if mode == "index-zero" else cmp_mode)
-    exact = exact_equal(pc, ec, "index-zero" if mode == "index-zero" else cmp_mode)
+    exact = exact_equal(pc, ec, "index-zero" if mode == "index-zero" else cmp_mode, d)
     method = ["numeric spot check" if d is not None else "", "exact (sympy)", "dimension"]
     method = [m for m in method if m]
     base.update(max_rel_diff=d, method=method)
@@ -86,30 +115,31 @@ def check_item(eq, item, ctx) -> Entry:
         if dim_problem:
             ev_txt += f"; dimension: {dim_text}"
         return Entry(status=status, evidence=ev_txt, reference=exp.reference, **base)
-    desc, corrected = search_correction(ec if not isinstance(exp.expr, tuple) else ec, item, ctx, eq.id,
-                                        printed_expr, "index-zero" if mode == "index-zero" else cmp_mode,
-                                        zero_plastic=exp.zero_plastic)
+    search_mode = "index-zero" if mode == "index-zero" else cmp_mode
+    found = search_correction(ec, item, ctx, eq.id, printed_tree(item, ctx, zero_equation), search_mode,
+                              zero_plastic=exp.zero_plastic)
     ev_txt = f"differs from {exp.reference}"
     if d is not None:
         ev_txt += f" (max rel. difference {d:.3g} at {N_POINTS} random points)"
     if problems:
         ev_txt += "; index notation: " + "; ".join(problems)
     entry = Entry(status="inconsistent", evidence=ev_txt, reference=exp.reference, **base)
-    if desc:
+    if found is not None:
+        corrected = found.tree
         entry.status = "typo"
-        entry.correction = desc
-        if corrected is not None:
-            pc2, ec2, pr2 = prepare(exp, item, ctx, eq.id, corrected)
-            d2 = num_diff(pc2, ec2, ctx, cmp_mode if mode != "index-zero" else "index-zero")
-            ex2 = exact_equal(pc2, ec2, cmp_mode if mode != "index-zero" else "index-zero")
-            entry.corrected = (f"{sp.sstr(item.lhs)} = " if item.lhs is not None else "") + sp.sstr(corrected)
-            entry.corrected_latex = (f"{sp.latex(item.lhs, symbol_names=ctx.latex_names)} = " if item.lhs is not None
-                                     else "") + sp.latex(corrected, symbol_names=ctx.latex_names)
-            entry.evidence += (f"; smallest correction: {desc}; the corrected form agrees "
-                               f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
-                               + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))
-        else:
-            entry.evidence += f"; smallest correction: {desc}"
+        entry.correction = found.desc
+        entry.edits = to_dicts(found.edits)
+        pc2, ec2, pr2 = prepare(exp, item, ctx, eq.id, corrected)
+        d2 = num_diff(pc2, ec2, ctx, search_mode)
+        ex2 = exact_equal(pc2, ec2, search_mode)
+        lhs = item.lhs if not zero_equation else None
+        entry.corrected = (f"{sp.sstr(lhs)} = " if lhs is not None else "") + sp.sstr(corrected) + \
+            (" = 0" if zero_equation else "")
+        entry.corrected_latex = (f"{sp.latex(lhs, symbol_names=names)} = " if lhs is not None
+                                 else "") + sp.latex(corrected, symbol_names=names) + (" = 0" if zero_equation else "")
+        entry.evidence += (f"; smallest correction: {found.desc}; the corrected form agrees "
+                           f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
+                           + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))
     return entry
 
 

@@ -3,6 +3,8 @@ the transcribed equations; and the reference a printed item is compared with."""
 
 from __future__ import annotations
 
+import copy
+import zlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -11,7 +13,9 @@ from ..paper import units
 from ..symbolic.symbols import S
 from .indices import FIELD_UNITS
 
-__all__ = ["Expected", "Context", "sub"]
+__all__ = ["Expected", "Context", "sub", "SEED"]
+
+SEED = 20150210
 
 
 @dataclass
@@ -35,12 +39,21 @@ class Context:
         for f, u in FIELD_UNITS.items():
             if u is not None:
                 self.units[f] = units.parse_unit(u)
-        self.rng = np.random.default_rng(20150210)
+        self.rng = np.random.default_rng(SEED)
         self.latex_names = {S(k): str(v.get("latex", k)) for k, v in symbols.items()}
 
-    def printed(self, eid, item, side="rhs"):
-        it = self.eqs[eid].items[item]
-        return getattr(it, side) if getattr(it, side) is not None else it.expr
+    def view(self, eids):
+        """This context with only the equations `eids` readable (a reference builder sees the
+        printed equations it declares it reads, grainbreak.audit.references.reads, and no other)."""
+        out = copy.copy(self)
+        out.eqs = {e: self.eqs[e] for e in eids}
+        return out
+
+    def seed(self, eid, item):
+        """Random points of one item's check drawn from its own stream (seeded by the equation id and
+        item name): an item's entry does not depend on which items were checked before it, so it
+        can be checked alone (grainbreak audit, the per-item cache) with the pipeline's result."""
+        self.rng = np.random.default_rng([SEED, zlib.crc32(f"{eid}/{item}".encode())])
 
 
 def sub(expr, mapping):

@@ -1,6 +1,23 @@
-"""The correction search: the smallest edit of the printed expression tree (a dropped or extra term,
-a sign, a factor, a power, a swapped symbol or index, a missing term) that makes an item agree with
-its reference, confirmed by the same comparison."""
+"""The correction search: the smallest edit of the printed expression tree that makes an item agree
+with its reference, confirmed by the same comparison.
+
+A correction is a list of edits of the printed tree (the format, and how to rebuild the corrected
+expression from it: grainbreak.audit.edits).  Tried in this order, the first that agrees wins:
+
+1. one edit (a dropped or extra term, a sign, a factor, a power, a swapped symbol or index), cheapest
+   first;
+2. one edit and one overall factor c * R^a * k^b ... (fitted from the ratio of the two sides);
+3. an overall factor alone; one missing additive term; a missing term under a square root;
+4. two edits (two unrelated errors), pruned by the numbers of pass 1: each single edit changes the
+   values at the random points by a vector; the PAIR_CHECKS pairs whose two changes, added, come
+   closest to the reference are tried first (the sum is exact for edits of different terms of a
+   sum), then the pairs among the PAIR_POOL single edits that alone come closest to the reference.
+   At most PAIR_CHECKS + PAIR_POOL (PAIR_POOL - 1) / 2 pairs are built and measured; then one of
+   the PAIR_POOL closest single edits with the one missing term (one or two terms expanded) it leaves.
+
+Every candidate is measured at the same random points (grainbreak.audit.compare.Probe: the
+reference is evaluated once), so a search costs one numeric evaluation of each candidate tree.
+"""
 
 from __future__ import annotations
 
@@ -9,32 +26,22 @@ import itertools
 import numpy as np
 import sympy as sp
 
-from .compare import num_diff, prepare
+from .compare import Probe, prepare
 from .context import Expected
+from .edits import Candidate, Edit, apply_edits, compatible, replace_at, tree_paths
 from .indices import INDEX_NAMES
 from .numeric import ev, rand_values, rel_diff
 
-__all__ = ["FACTORS", "search_correction", "tree_paths", "replace_at"]
-
+__all__ = ["FACTORS", "PAIR_POOL", "PAIR_CHECKS", "AGREE", "search_correction", "single_edits", "tree_paths", "replace_at"]
 
 FACTORS = (sp.Integer(2), sp.Rational(1, 2), sp.sqrt(3), 1 / sp.sqrt(3), sp.Integer(3), sp.Rational(1, 3),
            sp.Integer(4), sp.Rational(1, 4), sp.Integer(-1))
-
-
-def tree_paths(expr, path=()):
-    yield path, expr
-    for i, a in enumerate(expr.args):
-        if isinstance(expr, (sp.Pow,)) and i == 1:
-            continue
-        yield from tree_paths(a, path + (i,))
-
-
-def replace_at(expr, path, new):
-    if not path:
-        return new
-    args = list(expr.args)
-    args[path[0]] = replace_at(args[path[0]], path[1:], new)
-    return expr.func(*args, evaluate=False) if isinstance(expr, (sp.Add, sp.Mul, sp.Pow)) else expr.func(*args)
+#: pass 4: how many of the best single edits are combined in pairs, and how many pairs ranked by the
+#: additive prediction are tried besides
+PAIR_POOL = 12
+PAIR_CHECKS = 60
+#: a candidate agrees when its largest relative difference from the reference is below this
+AGREE = 1e-9
 
 
 def _describe(node):
@@ -42,50 +49,64 @@ def _describe(node):
     return s if len(s) < 60 else s[:57] + "..."
 
 
-def _edits(expr, names_in_expr, indices):
-    """Single edits of the printed tree: (cost, description, new expression)."""
+class _Desc:
+    """A description made when it is read: the nodes are printed (sstr) only for the candidate that
+    wins, not for the hundreds that are tried."""
+
+    def __init__(self, fmt, *nodes):
+        self.fmt, self.nodes = fmt, nodes
+
+    def __str__(self):
+        return self.fmt.format(*map(_describe, self.nodes))
+
+
+def single_edits(expr, names_in_expr, indices):
+    """Every single edit of the printed tree, as Candidates (cost, description, edits)."""
     for path, node in tree_paths(expr):
         if isinstance(node, sp.Add) and len(node.args) > 1:
             args = node.args
             for i, a in enumerate(args):
-                rest = args[:i] + args[i + 1:]
-                yield 1, f"drop the term {_describe(a)} of {_describe(node)}", replace_at(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
-                yield 1, f"flip the sign of the term {_describe(a)}", replace_at(expr, path, sp.Add(*(args[:i] + (sp.Mul(-1, a, evaluate=False),) + args[i + 1:]), evaluate=False))
+                p = path + (i,)
+                yield Candidate(1, _Desc("drop the term {} of {}", a, node), (Edit("drop_term", p),))
+                yield Candidate(1, _Desc("flip the sign of the term {}", a), (Edit("negate_term", p),))
                 for c in FACTORS:
                     if c == -1:
                         continue
-                    yield 1, f"multiply the term {_describe(a)} by {c}", replace_at(expr, path, sp.Add(*(args[:i] + (sp.Mul(c, a, evaluate=False),) + args[i + 1:]), evaluate=False))
+                    yield Candidate(1, _Desc("multiply the term {} by " + str(c), a),
+                                    (Edit("multiply_term", p, (("factor", c),)),))
             if len(args) > 2:
                 for i, j in itertools.combinations(range(len(args)), 2):
-                    rest = [a for k, a in enumerate(args) if k not in (i, j)]
-                    yield 1.4, f"drop the terms {_describe(args[i])} and {_describe(args[j])} of {_describe(node)}", replace_at(expr, path, sp.Add(*rest, evaluate=False) if len(rest) > 1 else rest[0])
+                    yield Candidate(1.4, _Desc("drop the terms {} and {} of {}", args[i], args[j], node),
+                                    (Edit("drop_term", path + (i,)), Edit("drop_term", path + (j,))))
         if isinstance(node, sp.Mul):
             for i, a in enumerate(node.args):
                 if a.is_Number:
                     continue
-                rest = node.args[:i] + node.args[i + 1:]
-                yield 1, f"drop the factor {_describe(a)}", replace_at(expr, path, sp.Mul(*rest, evaluate=False) if len(rest) > 1 else rest[0])
+                yield Candidate(1, _Desc("drop the factor {}", a), (Edit("drop_factor", path + (i,)),))
         if isinstance(node, sp.Pow) and node.args[1].is_Number and node.args[1] not in (-1,):
-            b, e = node.args
+            e = node.args[1]
             for ne in (e * 2, e / 2, -e, sp.Integer(1)):
                 if ne != e:
-                    yield 1, f"change the power {_describe(node)} to exponent {ne}", replace_at(expr, path, sp.Pow(b, ne, evaluate=False) if ne != 1 else b)
+                    yield Candidate(1, _Desc("change the power {} to exponent " + str(ne), node),
+                                    (Edit("set_exponent", path, (("exponent", ne),)),))
         if (node.is_Symbol and not node.is_integer) or isinstance(node, (sp.sin, sp.cos, sp.Function)) and not isinstance(node, sp.Pow):
             if node.is_Symbol or isinstance(node, (sp.sin, sp.cos)):
-                yield 1, f"square {_describe(node)}", replace_at(expr, path, sp.Pow(node, 2, evaluate=False))
+                yield Candidate(1, _Desc("square {}", node), (Edit("square", path),))
         if node.is_Symbol and not node.is_integer:
             for other in names_in_expr:
                 if other != node and other.is_positive == node.is_positive:
-                    yield 1.6, f"replace {node} by {other} (once)", replace_at(expr, path, other)
+                    yield Candidate(1.6, f"replace {node} by {other} (once)",
+                                    (Edit("replace_symbol", path, (("by", other),)),))
         if node.is_Symbol and node.is_integer and node.name in INDEX_NAMES:
             for other in indices:
                 if other != node.name:
-                    yield 1.2, f"replace the index {node} by {other} (once)", replace_at(expr, path, sp.Symbol(other, integer=True))
+                    yield Candidate(1.2, f"replace the index {node} by {other} (once)",
+                                    (Edit("replace_index", path, (("by", sp.Symbol(other, integer=True)),)),))
     # a whole-index rename (e.g. kappa_j -> kappa_i)
     for a, b in itertools.permutations(indices, 2):
-        sa, sb = sp.Symbol(a, integer=True), sp.Symbol(b, integer=True)
-        if sa in expr.free_symbols:
-            yield 1, f"rename the index {a} to {b} on the right-hand side", expr.xreplace({sa: sb})
+        if sp.Symbol(a, integer=True) in expr.free_symbols:
+            yield Candidate(1, f"rename the index {a} to {b} on the right-hand side",
+                            (Edit("rename_index", (), (("from", a), ("to", b))),))
 
 
 def _monomial_factor(cand_comps, ec, ctx):
@@ -116,7 +137,10 @@ def _monomial_factor(cand_comps, ec, ctx):
     if np.any(np.sign(r) != np.sign(r[0])):
         return None
     A = np.column_stack([np.ones(n)] + [np.log(env[s_]) for s_ in pos])
-    coef, *_ = np.linalg.lstsq(A, np.log(np.abs(r)), rcond=None)
+    y = np.log(np.abs(r))
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    if np.max(np.abs(A @ coef - y)) > 1e-6 or np.max(np.abs(2 * coef[1:] - np.round(2 * coef[1:])), initial=0) > 1e-6:
+        return None  # not a monomial with half-integer exponents (the exact test below would fail)
     exps = [sp.Rational(round(2 * c), 2) for c in coef[1:]]
     factor = sp.nsimplify(float(np.sign(r[0]) * np.exp(coef[0])), [sp.sqrt(3)], tolerance=1e-8)
     guess = sp.Mul(factor, *[s_**e for s_, e in zip(pos, exps)])
@@ -127,56 +151,122 @@ def _monomial_factor(cand_comps, ec, ctx):
 
 
 def _sqrt_completion(printed_expr, gap):
-    """(41)-style: printed = P sqrt(num/den); the missing term of num that closes a gap in printed^2."""
-    roots = [node for _, node in tree_paths(printed_expr)
+    """(41)-style: printed = P sqrt(num/den); the missing term of num that closes a gap in printed^2.
+    Returns (the term, the complete_root edit) or (None, None)."""
+    roots = [(path, node) for path, node in tree_paths(printed_expr)
              if isinstance(node, sp.Pow) and node.args[1] == sp.Rational(1, 2) and node.free_symbols]
     if len(roots) != 1:
         return None, None
-    root = roots[0]
+    path, root = roots[0]
     arg = root.args[0]
     P2 = sp.cancel(sp.expand(printed_expr**2) / arg)
     extra = sp.factor(gap / P2)
-    # the numerator and denominator as printed (X / d), not as sympy would normalise them
+    # the denominator as printed (X / d), not as sympy would normalise it
     dens = [a.args[0] for a in (arg.args if isinstance(arg, sp.Mul) else ()) if isinstance(a, sp.Pow) and a.args[1] == -1]
     den = sp.Mul(*dens) if dens else sp.Integer(1)
-    num = sp.Mul(*[a for a in arg.args if not (isinstance(a, sp.Pow) and a.args[1] == -1)], evaluate=False) \
-        if dens else arg
     add_num = sp.factor(extra * den)
-    new_arg = sp.Mul(sp.Add(num, add_num, evaluate=False), sp.Pow(den, -1, evaluate=False), evaluate=False)
-    for path, node in tree_paths(printed_expr):
-        if node is root or node == root:
-            return add_num, replace_at(printed_expr, path, sp.Pow(new_arg, sp.Rational(1, 2), evaluate=False))
-    return add_num, None
+    return add_num, Edit("complete_root", path, (("term", add_num),))
+
+
+def _pair_order(singles, base, probe):
+    """The pairs of single edits to try, most promising first: in 'equal' mode by the distance that the
+    two changes, added, would leave (||a0 + (a_i - a0) + (a_j - a0) - b||, exact when the edits act on
+    different terms of a sum), PAIR_CHECKS of them; then the pairs among the PAIR_POOL single edits that
+    come closest to the reference alone.  Incompatible pairs (one node edited twice) are left out."""
+    usable = [k for k, (_, m) in enumerate(singles) if m.resid is not None and m.values is not None]
+    order = []
+    if probe.mode == "equal" and base.values is not None and len(usable) > 1:
+        ref = np.concatenate(probe.ref)
+        W = np.array([singles[k][1].values for k in usable]) - (ref + base.values) / 2
+        n2 = np.sum(np.abs(W) ** 2, axis=1)
+        score = n2[:, None] + n2[None, :] + 2 * np.real(W @ W.conj().T)
+        iu = np.triu_indices(len(usable), 1)
+        best = np.argsort(score[iu], kind="stable")
+        for t in best[:4 * PAIR_CHECKS]:
+            order.append((usable[iu[0][t]], usable[iu[1][t]]))
+    closer = sorted((singles[k][1].resid, k) for k in usable if base.resid is None or singles[k][1].resid < base.resid)
+    pool = [k for _, k in closer[:PAIR_POOL]]
+    seen, out = set(), []
+    for a, b in order + sorted(itertools.combinations(pool, 2), key=lambda ab: singles[ab[0]][0].cost + singles[ab[1]][0].cost):
+        key = (min(a, b), max(a, b))
+        if key in seen or not compatible(singles[a][0].edits + singles[b][0].edits):
+            continue
+        seen.add(key)
+        out.append((singles[a][0], singles[b][0]))
+        if len(out) >= PAIR_CHECKS + PAIR_POOL * (PAIR_POOL - 1) // 2:
+            break
+    return out
+
+
+def _missing_term(want, have):
+    """The gap want - have if it is one or two terms once expanded (a missing additive term), else None."""
+    gap = sp.expand(want) - sp.expand(have)
+    if gap == 0 or len(sp.Add.make_args(gap)) > 2:
+        return None
+    return sp.factor(gap)
+
+
+def _pairs(printed_expr, singles, probe):
+    """Pass 4: two edits (module docstring)."""
+    base = probe.measure(printed_expr)
+    for a, b in _pair_order(singles, base, probe):
+        try:
+            tree = apply_edits(printed_expr, a.edits + b.edits)
+            d = probe.measure(tree).d
+        except Exception:  # noqa: BLE001  (a combination that breaks the expression)
+            continue
+        if d is not None and d < AGREE:
+            return Candidate(a.cost + b.cost, f"{a.desc}; and {b.desc}", a.edits + b.edits, tree)
+    if probe.mode != "equal" or len(probe.ec) != 1:
+        return None
+    # one edit and one missing term: the single edits that come closest, each with the gap it leaves
+    (want,) = probe.ec.values()
+    closer = sorted((m.resid, k) for k, (_, m) in enumerate(singles)
+                    if m.resid is not None and (base.resid is None or m.resid < base.resid))
+    for _, k in closer[:PAIR_POOL]:
+        cand, m = singles[k]
+        try:
+            gap = _missing_term(want, sp.sympify(next(iter(m.pc.values()))))
+        except Exception:  # noqa: BLE001
+            continue
+        if gap is not None:
+            edits = cand.edits + (Edit("add_term", (), (("term", gap),)),)
+            return Candidate(cand.cost + 1, f"{cand.desc}; and add the missing term {sp.sstr(gap)}", edits,
+                             apply_edits(printed_expr, edits))
+    return None
 
 
 def search_correction(expected_comps, item, ctx, eid, printed_expr, mode, budget=6000, zero_plastic=False):
-    """Smallest edit of the printed expression -- one edit, or one edit plus one overall factor
-    c * R^a * k^b..., or one missing additive term -- that makes it agree with the reference.
-    Returns (description, corrected expression or None)."""
+    """Smallest edit of the printed tree that makes it agree with the reference (module docstring).
+    Returns a Candidate (description, edits, corrected tree) or None."""
     names_in_expr = sorted({s for s in printed_expr.free_symbols if not s.is_integer}, key=str)
     indices = sorted({s.name for s in printed_expr.free_symbols if s.is_integer} | set(item.free))
     ref = Expected(expected_comps, mode=mode, zero_plastic=zero_plastic)
-    edits = sorted(_edits(printed_expr, names_in_expr, indices), key=lambda t: t[0])[:budget]
-    prepared = []
-    for cost, desc, cand in edits:  # pass 1: one edit alone
-        try:
-            pc, ec, _ = prepare(ref, item, ctx, eid, cand)
-            d = num_diff(pc, ec, ctx, mode)
+    probe = Probe(ref, item, ctx, eid, mode, printed_expr)
+    singles = []
+    for cand in sorted(single_edits(printed_expr, names_in_expr, indices), key=lambda c: c.cost)[:budget]:
+        try:  # pass 1: one edit alone
+            cand.tree = apply_edits(printed_expr, cand.edits)
+            m = probe.measure(cand.tree)
         except Exception:  # noqa: BLE001  (an edit that breaks the expression)
             continue
-        if d is not None and d < 1e-9:
-            return desc, cand
-        prepared.append((desc, cand, pc, ec))
+        if m.d is not None and m.d < AGREE:
+            cand.desc = str(cand.desc)
+            return cand
+        singles.append((cand, m))
     if mode == "equal":  # pass 2: one edit and one overall factor c * R^a * k^b ...
-        for desc, cand, pc, ec in prepared:
-            f = _monomial_factor(pc, ec, ctx)
+        for cand, m in singles:
+            f = _monomial_factor(m.pc, probe.ec, ctx)
             if f is not None:
-                return f"{desc}, and multiply by {sp.sstr(f)}", sp.Mul(f, cand)
-    try:
+                edits = cand.edits + (Edit("multiply", (), (("factor", f),)),)
+                return Candidate(cand.cost + 1, f"{cand.desc}, and multiply by {sp.sstr(f)}", edits,
+                                 apply_edits(printed_expr, edits))
+    try:  # pass 3: an overall factor, a missing term
         pc, ec, _ = prepare(ref, item, ctx, eid, printed_expr)
         f = _monomial_factor(pc, ec, ctx) if mode == "equal" else None
         if f is not None:
-            return f"multiply the right-hand side by {sp.sstr(f)}", sp.Mul(f, printed_expr)
+            edits = (Edit("multiply", (), (("factor", f),)),)
+            return Candidate(1, f"multiply the right-hand side by {sp.sstr(f)}", edits, apply_edits(printed_expr, edits))
         if len(ec) == 1:
             (k, want), = ec.items()
             have = sp.sympify(pc[k])
@@ -185,10 +275,12 @@ def search_correction(expected_comps, item, ctx, eid, printed_expr, mode, budget
             gap = sp.factor(sp.expand(want) - sp.expand(have))
             if gap != 0 and len(sp.Add.make_args(sp.expand(gap))) <= 2:
                 if mode == "square":
-                    term, corrected = _sqrt_completion(printed_expr, gap)
+                    term, edit = _sqrt_completion(printed_expr, gap)
                     if term is not None:
-                        return f"add the missing term {sp.sstr(term)} to the numerator under the square root", corrected
-                return f"add the missing term {sp.sstr(gap)}", sp.Add(printed_expr, gap, evaluate=False)
+                        return Candidate(1, f"add the missing term {sp.sstr(term)} to the numerator under the "
+                                         "square root", (edit,), apply_edits(printed_expr, (edit,)))
+                edits = (Edit("add_term", (), (("term", gap),)),)
+                return Candidate(1, f"add the missing term {sp.sstr(gap)}", edits, apply_edits(printed_expr, edits))
     except Exception:  # noqa: BLE001
         pass
-    return None, None
+    return _pairs(printed_expr, singles, probe)  # pass 4: two edits

@@ -30,6 +30,8 @@ class Entry:
     transcription_notes: list
     note: str = ""
     correction: str | None = None
+    #: the correction as edits of the printed tree (grainbreak.audit.edits: ops, paths, sstr arguments)
+    edits: list | None = None
     changes_figure: list = field(default_factory=list)
     impact: dict | None = None
 

@@ -10,7 +10,7 @@ import sympy as sp
 from ..symbolic.symbols import S
 
 __all__ = ["THC", "X1", "X2", "FIELD_UNITS", "INDEX_NAMES", "is_index", "substitute_components", "expand_index",
-           "ctx_2_3", "ctx_sec3"]
+           "ctx_2_3", "ctx_sec3", "integrate_period"]
 
 THC = S("theta_c")
 X1, X2 = sp.symbols("x1 x2", real=True)
@@ -20,6 +20,37 @@ FIELD_UNITS = {"n": "1", "t": "1", "u": "m", "u_a": "m", "u_b": "m", "du": "m", 
                "eps_pn": "1", "eps_pt": "1", "kappa": "1/m", "kappa_p": "1/m", "sigma": "N/m", "mu": "N",
                "d_eps_p": "1", "d_kappa_p": "1/m", "delta": "1", "e3": "1", "Int": None, "D": None, "Diff": None}
 INDEX_NAMES = ("i", "j", "k", "l")
+
+
+def _wallis(a, b):
+    """int_0^2pi sin^a cos^b for even a = 2m, b = 2n: 2 pi (2m)! (2n)! / (4^(m+n) m! n! (m+n)!)."""
+    m, n = a // 2, b // 2
+    f = sp.factorial
+    return 2 * sp.pi * f(2 * m) * f(2 * n) / (4 ** (m + n) * f(m) * f(n) * f(m + n))
+
+
+def integrate_period(expr, x=THC):
+    """int_0^2pi expr dx, exactly.  A polynomial in sin(x), cos(x) with coefficients free of x (the
+    integrals of Sec. 3) is integrated term by term with Wallis' formula -- the value sympy's
+    integrate gives, without its general machinery; anything else goes to sympy's integrate."""
+    expanded = sp.expand(expr)
+    out = []
+    for term in sp.Add.make_args(expanded):
+        a = b = 0
+        rest = []
+        for f in sp.Mul.make_args(term):
+            base, e = f.as_base_exp()
+            if base == sp.sin(x) and e.is_Integer and e > 0:
+                a += int(e)
+            elif base == sp.cos(x) and e.is_Integer and e > 0:
+                b += int(e)
+            elif x in f.free_symbols:
+                return sp.integrate(expanded, (x, 0, 2 * sp.pi))
+            else:
+                rest.append(f)
+        if a % 2 == 0 and b % 2 == 0:
+            out.append(sp.Mul(*rest) * _wallis(a, b))
+    return sp.Add(*out)
 
 
 def is_index(s):
@@ -41,7 +72,7 @@ def substitute_components(expr, assign, ctx):
     if name in ("n", "t"):
         return ctx["n" if name == "n" else "t"][int(args[0]) - 1]
     if name == "Int":
-        return sp.integrate(sp.expand(args[0]), (THC, 0, 2 * sp.pi))
+        return integrate_period(args[0])
     if name == "D":
         return sp.diff(args[0], (X1, X2)[int(args[1]) - 1])
     if name == "Diff":

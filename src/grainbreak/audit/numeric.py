@@ -26,31 +26,41 @@ _FUNCS = {"sin": np.sin, "cos": np.cos, "tan": np.tan, "asin": np.arcsin, "acos"
           "atan": np.arctan, "Abs": np.abs, "exp": np.exp, "log": np.log}
 
 
-def ev(expr, env):
+def _number(x):
+    """A sympy number as a Python complex: integers and rationals by exact integer division (what
+    complex(x) gives, without sympy's evalf), anything else through sympy."""
+    if x.is_Integer:
+        return complex(int(x))
+    if x.is_Rational:
+        return complex(int(x.p) / int(x.q))
+    return complex(x)
+
+
+def ev(expr, env, funcs=None):
     """Evaluate a (possibly unevaluated) sympy tree on numpy arrays (complex, so roots of
-    negative numbers stay finite)."""
+    negative numbers stay finite).  funcs: if given, the only functions allowed (TypeError else)."""
     if expr.is_Symbol:
         return env[expr]
     if expr.is_Number or expr in (sp.pi, sp.E):
-        return complex(expr)
+        return _number(expr)
     if isinstance(expr, sp.Add):
         out = 0
         for a in expr.args:
-            out = out + ev(a, env)
+            out = out + ev(a, env, funcs)
         return out
     if isinstance(expr, sp.Mul):
         out = 1
         for a in expr.args:
-            out = out * ev(a, env)
+            out = out * ev(a, env, funcs)
         return out
     if isinstance(expr, sp.Pow):
-        b, e = ev(expr.args[0], env), ev(expr.args[1], env)
+        b, e = ev(expr.args[0], env, funcs), ev(expr.args[1], env, funcs)
         with np.errstate(all="ignore"):
             return np.power(np.asarray(b, dtype=complex), e)
     name = type(expr).__name__
-    if name in _FUNCS:
+    if name in _FUNCS and (funcs is None or isinstance(expr, funcs)):
         with np.errstate(all="ignore"):
-            return _FUNCS[name](np.asarray(ev(expr.args[0], env), dtype=complex))
+            return _FUNCS[name](np.asarray(ev(expr.args[0], env, funcs), dtype=complex))
     raise TypeError(f"cannot evaluate {name}")
 
 

@@ -7,15 +7,17 @@ grainbreak.model.contact), or from other printed equations (steps of the paper's
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ..model import contact as cl
 from ..symbolic.parsing import parse
 from ..symbolic.symbols import S
 from .context import Expected, sub
-from .indices import THC, X1, X2, ctx_sec3
+from .indices import THC, X1, X2, ctx_sec3, integrate_period
 
-__all__ = ["REFERENCES", "homogeneous_contact"]
+__all__ = ["REFERENCES", "homogeneous_contact", "reads", "dependents"]
 
 
 def _derived(name, reference=None, rename=None, mode="equal", assumptions=()):
@@ -96,15 +98,21 @@ def _build_8_10(which, eps_plastic="eps_p"):
     return build
 
 
+@lru_cache(maxsize=None)
+def _psi_11_12():
+    """psi of (11)-(12): (1/2V) Int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 (shared by both)."""
+    du_n = homogeneous_contact(None, "eps_pn", "kappa_p")[0]
+    _, du_s, dw = homogeneous_contact(None, "eps_pt", "kappa_p")
+    R, V, N = S("R"), S("V"), S("N")
+    kn, kt, kr = S("kn"), S("kt"), S("kr")
+    Phi = N / (2 * sp.pi)
+    dens = (kn * du_n**2 / 2 + kt * du_s**2 / 2 + kr * R**2 * dw**2 / 2)
+    return integrate_period(dens * Phi) / (2 * V)
+
+
 def _build_11_12(which):
     def build(ctx):
-        du_n = homogeneous_contact(ctx, "eps_pn", "kappa_p")[0]
-        _, du_s, dw = homogeneous_contact(ctx, "eps_pt", "kappa_p")
-        R, V, N = S("R"), S("V"), S("N")
-        kn, kt, kr = S("kn"), S("kt"), S("kr")
-        Phi = N / (2 * sp.pi)
-        dens = (kn * du_n**2 / 2 + kt * du_s**2 / 2 + kr * R**2 * dw**2 / 2)
-        psi = sp.integrate(sp.expand(dens * Phi), (THC, 0, 2 * sp.pi)) / (2 * V)
+        psi = _psi_11_12()
         if which == "sigma":
             comps = {(i, j): sp.diff(psi, sp.Symbol(f"eps{i}{j}", real=True)) for i in (1, 2) for j in (1, 2)}
         else:
@@ -120,11 +128,13 @@ def _build_11_12(which):
 
 
 def _build_from_printed(eid, item, reference, phi=True):
-    """Steps of the paper's own argument: (56) from (11), (57) from (12)."""
+    """Steps of the paper's own argument: (56) from (11), (57) from (12).  The printed equation the
+    reference is built from is declared (`reads`): the check of this item depends on that file."""
     def build(ctx):
         src = ctx.eqs[eid].items[item]
         return Expected(("printed", src), reference, mode="index",
                         assumptions=["Phi = N/(2 pi) as stated before (56)"] if phi else [])
+    build.reads = (eid,)
     return build
 
 
@@ -307,3 +317,16 @@ REFERENCES = {
     ("56", "sigma"): _build_from_printed("11", "sigma", "(11) with Phi = N/(2 pi), integrals done"),
     ("57", "mu"): _build_from_printed("12", "mu", "(12) with Phi = N/(2 pi), integrals done"),
 }
+
+
+def reads(eid, item) -> tuple:
+    """The printed equations (ids) the reference of item (eid, item) is built from, besides the item
+    itself: declared by its builder (`reads`), and the only ones the builder can see
+    (grainbreak.audit.context.Context.view).  () for a reference from the derivation or the code."""
+    return tuple(getattr(REFERENCES.get((eid, item)), "reads", ()))
+
+
+def dependents(eid) -> list:
+    """The items whose reference is built from the printed equation eid (who must be checked again
+    when eq<eid>.yaml changes, besides its own items)."""
+    return sorted(k for k in REFERENCES if eid in reads(*k))

@@ -7,6 +7,8 @@
                         [--dmax D] [--json|--csv]  (and the parameter options above)
     grainbreak crosscheck [--quick] [--setting NAME=VALUE ...] [--out FILE] [--json]
                         (and --config --parameter-set --params --set): LAMMPS against the solver
+    grainbreak audit    [N ...] [--item NAME ...] [--file FILE ...] [--json] [--no-cache]
+                        printed equations checked against the derivation (grainbreak.cli.audit)
 
 Defaults: the Fig. 5 parameter set of config/config.yaml.  Bad input: one line on stderr naming
 the key and what is allowed, exit code 2, before anything is computed.
@@ -20,12 +22,12 @@ import math
 import os
 import sys
 
-from ..config.validate import load_config, validate_config
 from ..core.errors import GrainbreakError, InputError, NumericalError, report_line
 from ..core.paths import CONFIG_FILE
 from ..core.jsonio import write_json
 from ..core.yamlio import read_yaml
 from ..model import parameters as P
+from .audit import add_parser as add_audit_parser
 
 __all__ = ["main", "build_parser", "QUICK", "EXIT_BAD_INPUT"]
 
@@ -80,6 +82,8 @@ def _overrides(args):
 
 def _inputs(args):
     """Configuration, the resolved parameter set and the choices, all validated."""
+    from ..config.validate import load_config  # pydantic: only for the commands that read the config
+
     cfg = load_config(args.config)
     overrides = _overrides(args)
     choices = P.resolve_choices(cfg, parse_assignments(args.choice, "--choice"))
@@ -253,6 +257,8 @@ def _setting_value(text):
 def cmd_crosscheck(args):
     from ..verify.lammps import compare as X
 
+    from ..config.validate import load_config, validate_config
+
     raw = read_yaml(args.config, P.ConfigError)
     cfg = load_config(args.config)
     sec = dict(raw.get("crosscheck") or {}) if isinstance(raw, dict) else {}
@@ -342,6 +348,7 @@ def build_parser():
     x.add_argument("--out", metavar="FILE", help="write the full record (as results/crosscheck/lammps.json)")
     x.add_argument("--json", action="store_true", help="machine-readable summary on stdout")
     x.set_defaults(func=cmd_crosscheck)
+    add_audit_parser(sub)
     return ap
 
 

@@ -1,6 +1,7 @@
 """What every job script of the workflow does first: send its warnings to the rule's log, read the
 part of the configuration the rule passed it, and -- when GRAINBREAK_TRACE names a directory (the
-staleness tests) -- record what it read and which grainbreak modules it ran.
+staleness tests, workflow/scripts/bench_pipeline.py) -- record what it read, which grainbreak modules
+it ran and the CPU time it used (user + system, its own and its children's, from os.times).
 
 The rule passes the configuration as one params entry, `config`: a canonical JSON string of exactly
 the sections (and, for parameter_sets, figures, benchmarks and studies, exactly the members) its
@@ -73,9 +74,12 @@ def start(snakemake) -> dict:
         def dump():
             mods = sorted(m for m in sys.modules if m == "grainbreak" or m.startswith("grainbreak."))
             os.makedirs(trace, exist_ok=True)
+            t = os.times()
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
-                           "config_reads": sorted(reads)}, fh, indent=1, sort_keys=True)
+                           "config_reads": sorted(reads),
+                           "cpu_s": round(t.user + t.system + t.children_user + t.children_system, 3)},
+                          fh, indent=1, sort_keys=True)
 
         atexit.register(dump)
     return cfg

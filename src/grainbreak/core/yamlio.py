@@ -5,13 +5,20 @@ Duplicate keys are refused (plain PyYAML keeps the last one silently, so that tw
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 __all__ = ["read_yaml"]
 
 
+@lru_cache(maxsize=None)
 def _loader():
     import yaml
 
-    class UniqueKeyLoader(yaml.SafeLoader):
+    # libyaml's parser where PyYAML has it (the same documents, several times faster); the
+    # constructor is SafeLoader's either way
+    base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+    class UniqueKeyLoader(base):
         def construct_mapping(self, node, deep=False):
             seen = set()
             for key_node, _ in node.value:

@@ -17,10 +17,11 @@ import os
 
 from ..core.errors import TranscriptionError
 from ..core.paths import PAPER_DIR, cache_dir
+from ..paper.files import PRINTED_USED
 from .keys import derivation_inputs, inputs_key, printed_inputs
 from .loader import key_of, load_module
 
-__all__ = ["derived_module", "mp_module", "printed_module"]
+__all__ = ["derived_module", "derivation_json", "mp_module", "printed_module"]
 
 
 def _get(kind, key, candidates, build):
@@ -52,6 +53,18 @@ def derived_module(results_dir="results"):
     return _get("closed_form", key, [os.path.join(results_dir, "derivation", "closed_form.py")], _derive)
 
 
+def derivation_json(results_dir="results"):
+    """The derivation artefact (JSON) of the current sources: the pipeline's
+    results/derivation/derivation.json if its closed_form.py is current, else the one regenerated
+    into the per-user cache with derived_module()."""
+    key = inputs_key(derivation_inputs())
+    pipeline = os.path.join(results_dir, "derivation", "derivation.json")
+    if key_of(os.path.join(results_dir, "derivation", "closed_form.py")) == key and os.path.exists(pipeline):
+        return pipeline
+    derived_module(results_dir)  # (re)generates the artefact into the cache if it is not there
+    return os.path.join(cache_dir(), key, "closed_form.json")
+
+
 def mp_module(results_dir="results"):
     """The mpmath functions of the derivation (results/derivation/closed_form_mp.py if current),
     generated from the same derivation artefact as derived_module()'s."""
@@ -71,18 +84,17 @@ def mp_module(results_dir="results"):
 
 def printed_module(paper_dir=None, results_dir="results"):
     """The numpy functions of the paper's printed closed forms (34)-(37), (41), (43)."""
-    from ..paper import printed  # sympy: only where the printed forms are needed
-
     paper_dir = paper_dir or PAPER_DIR
 
     def build(js, tex, py, key):
+        from ..paper import printed  # sympy: only where the printed forms are built
         from ..symbolic import codegen, derivation
 
         derivation.save(printed.build(paper_dir), js, tex)
         codegen.generate(js, py, key=key)
 
     try:
-        key = inputs_key(printed_inputs(paper_dir, printed.USED))
+        key = inputs_key(printed_inputs(paper_dir, PRINTED_USED))
     except FileNotFoundError as exc:
         raise TranscriptionError(f"{os.path.relpath(exc.filename)}: file not found (the printed closed forms "
                                  "read paper/symbols.yaml and the equation files of (34)-(37), (41), (43))") from None

@@ -4,7 +4,8 @@ of the symbols and dimensional analysis, and the printed closed forms as an equa
 from ..core.lazy import exports
 
 __all__, __getattr__, __dir__ = exports(__name__, {
-    "transcription": ["load_symbols", "load_equations", "load_parameters", "validate_paper", "equation_path"],
+    "files": ["validate_paper", "PRINTED_USED"],
+    "transcription": ["load_symbols", "load_equations", "load_parameters", "equation_path"],
     "units": ["dims", "parse_unit"],
     "printed": ["USED", "build"],
 })

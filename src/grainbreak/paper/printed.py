@@ -13,12 +13,10 @@ import sympy as sp
 from ..model.choices import BROKEN_CONTACT_TENSION, THETA_B_ENERGY
 from ..symbolic.derivation import Derivation
 from ..symbolic.symbols import S
+from .files import PRINTED_USED as USED
 from .transcription import load_equations
 
 __all__ = ["USED", "build"]
-
-#: The equations the printed closed form needs (and nothing else: the DAG depends on these files).
-USED = ("34", "35", "36", "37", "41", "43")
 
 
 def build(paper_dir=None) -> Derivation:

@@ -31,7 +31,7 @@ from .parsing import parse
 from .symbols import S
 
 __all__ = ["Quantity", "Derivation", "derive", "save", "load", "to_record", "dof_symbols", "contact_kinematics",
-           "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION"]
+           "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "Lazy"]
 
 
 @dataclass
@@ -240,3 +240,22 @@ def load(json_path) -> dict:
     for name, rec in data["quantities"].items():
         out[name] = parse(rec["expr"], rec["args"], where=f"{json_path}:{name}")
     return out
+
+
+class Lazy(dict):
+    """The artefact as a mapping whose expressions are parsed on first access (the same values as
+    load(): a check that needs two quantities parses two)."""
+
+    def __init__(self, json_path):
+        super().__init__()
+        self.path = json_path
+        with open(json_path) as fh:
+            self.records = json.load(fh)["quantities"]
+
+    def __missing__(self, name):
+        rec = self.records[name]
+        self[name] = e = parse(rec["expr"], rec["args"], where=f"{self.path}:{name}")
+        return e
+
+    def __contains__(self, name):
+        return name in self.records

@@ -1,0 +1,138 @@
+"""The equation audit, incrementally: every item's entry cached under the hash of what it is computed
+from, so that an edit of one equation file re-checks only the items whose result can change.
+
+The key of an item (`item_key`) hashes
+  * the code that checks it: every source file of the import closure of this module (the checking
+    code, grainbreak.core.imports), so that an edit of the checking code re-checks everything;
+  * the derivation artefact (results/derivation/derivation.json, its bytes) and paper/symbols.yaml
+    (units, LaTeX names), so that a new derivation or symbol table re-checks everything;
+  * the item as transcribed (its YAML mapping: lhs, rhs, note, ...) and its equation's id and
+    transcription notes;
+  * the equations its reference is built from, as transcribed (grainbreak.audit.references.reads:
+    declared by each reference builder, and the only printed equations the builder can see) -- (56)
+    reads (11), (57) reads (12); every other reference comes from the derivation or the code.
+An item is checked on its own (its random points are its own, grainbreak.audit.context), so a cached
+entry is the entry a full run gives.  The entries not of one item (conventions, text) are keyed by the
+code and the derivation.
+
+The cache is a grainbreak.core.memo.Memo: the pipeline's lives in .snakemake/grainbreak/ (never in
+results/, never committed), the command line's (`grainbreak audit`) in the per-user cache.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass, field
+
+from ..core.memo import Memo, digest, file_digest
+from ..generated.keys import code_files, inputs_key
+from ..paper import files
+from ..paper.transcription import load_equation, load_symbols
+from ..symbolic import derivation
+from .check import check_item
+from .context import Context
+from .conventions import extra_entries
+from .references import dependents, reads
+
+__all__ = ["AUDIT_CODE", "Audit", "code_key", "item_key", "audit", "light_equations", "LAST_RUN"]
+
+#: the module whose import closure is the checking code (this one: check, references, ...)
+AUDIT_CODE = ("grainbreak.audit.incremental",)
+#: the memo entry naming the items the last pipeline run checked (what workflow/scripts/bench_pipeline.py lists)
+LAST_RUN = "last_run"
+
+
+def code_key() -> str:
+    return inputs_key(code_files(AUDIT_CODE))
+
+
+def _canon(obj) -> str:
+    return json.dumps(obj, sort_keys=True, default=str)
+
+
+def item_key(code, derivation_digest, symbols_digest, eq, item, deps) -> str:
+    """The cache key of one item (module docstring); deps: {equation id: Equation} of reads(...)."""
+    return digest("item", code, derivation_digest, symbols_digest, eq.id, _canon(eq.transcription_notes),
+                  _canon(item.raw), *[_canon([d, [it.raw for it in deps[d].items.values()]]) for d in sorted(deps)])
+
+
+@dataclass
+class Audit:
+    entries: list = field(default_factory=list)  # entry dicts, in the order of the pipeline's checks.json
+    checked: list = field(default_factory=list)  # "id/item" of the entries computed (not from the cache)
+    cached: int = 0
+    seconds: float = 0.0
+    equations: dict = field(default_factory=dict)  # id -> Equation (shape only, for notes and LaTeX)
+
+
+def light_equations(paper_dir, extra=None):
+    """Every equation file of paper/ checked without sympy (and the files of `extra`, which replace
+    paper/'s equation of the same id): {id: Equation}, {id: path}."""
+    names = set(load_symbols(paper_dir))
+    eqs, paths = {}, {}
+    for path in files.equation_paths(paper_dir) + list(extra or []):
+        eq = files.check_equation(path, names)
+        if eq.id in paths and path not in (extra or []):
+            raise files.TranscriptionError(f"{path}: equation ({eq.id}) transcribed twice")
+        eqs[eq.id], paths[eq.id] = eq, path
+    return eqs, paths
+
+
+def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, extra=None, conventions=True,
+          prune=False) -> Audit:
+    """The entries of the printed items (of the equations `ids`, of the item names `items`; all if
+    None) and, with `conventions`, the entries that are not one item.  extra: transcription files that
+    replace paper/'s equation of the same id (`grainbreak audit --file`; their dependents are checked
+    too).  memo None: no cache.  prune: drop the cached entries this run did not use (the pipeline's
+    cache then holds exactly the current items)."""
+    t0 = time.perf_counter()
+    light, paths = light_equations(paper_dir, extra)
+    if extra:
+        own = {files.check_equation(p, set(load_symbols(paper_dir))).id for p in extra}
+        ids = sorted(own | {k[0] for e in own for k in dependents(e)} | set(ids or ()), key=int)
+    code = code_key()
+    der_digest = file_digest(derivation_path)
+    sym_digest = file_digest(os.path.join(paper_dir, "symbols.yaml"))
+    wanted = []
+    for eid in sorted(light, key=int):
+        if ids and eid not in ids:
+            continue
+        for name, item in light[eid].items.items():
+            if items and name not in items:
+                continue
+            deps = {d: light[d] for d in reads(eid, name)}
+            wanted.append((eid, name, item_key(code, der_digest, sym_digest, light[eid], item, deps)))
+    out = Audit(equations=light)
+    found = {k: memo.get("audit", k) for _, _, k in wanted} if memo is not None else {}
+    missing = [(e, n, k) for e, n, k in wanted if found.get(k) is None]
+    extra_key = digest("conventions", code, der_digest)
+    extra_hit = memo.get("audit", extra_key) if (memo is not None and conventions) else None
+    if missing or (conventions and extra_hit is None):
+        derived = derivation.Lazy(derivation_path)
+        symbols = load_symbols(paper_dir)
+        need = sorted({e for e, _, _ in missing} | {d for e, n, _ in missing for d in reads(e, n)}, key=int)
+        names = set(symbols)
+        eqs = {e: load_equation(paths[e], names) for e in need}
+        ctx = Context(derived, symbols, eqs)
+        for eid, name, key in missing:
+            entry = json.loads(json.dumps(check_item(eqs[eid], eqs[eid].items[name], ctx).to_dict()))
+            found[key] = entry
+            out.checked.append(f"{eid}/{name}")
+            if memo is not None:
+                memo.put("audit", key, entry)
+        if conventions and extra_hit is None:
+            extra_hit = json.loads(json.dumps([e.to_dict() for e in extra_entries(derived)]))
+            out.checked.append("conventions")
+            if memo is not None:
+                memo.put("audit", extra_key, extra_hit)
+    out.entries = [found[k] for _, _, k in wanted] + (list(extra_hit) if conventions else [])
+    out.cached = len(wanted) - len(missing)
+    out.seconds = time.perf_counter() - t0
+    if memo is not None and prune:
+        keep = {k for _, _, k in wanted} | {extra_key}
+        for k in memo.keys("audit"):
+            if k not in keep:
+                memo.remove("audit", k)
+    return out
