@@ -24,7 +24,7 @@ rule all:
         rules.fig6.output,
         rules.fig7.output,
         rules.errata_report.output,
-        rules.fig_work_precision.output,
+        rules.work_precision.output,
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
         rules.site.output,

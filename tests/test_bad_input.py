@@ -202,6 +202,13 @@ case("paper-claim-unknown-test", "paper", edit("paper/claims.yaml", "test: no_ro
 case("paper-claim-duplicate-id", "paper", edit("paper/claims.yaml", "id: C2-tension-2-3", "id: C1-no-rotation"),
      ["paper/claims.yaml", "C1-no-rotation", "given twice"], cli=False)
 case("paper-missing-claims", "paper", delete("paper/claims.yaml"), ["paper/claims.yaml", "file not found"], cli=False)
+# (9) with the index j and the radius R swapped (issue #14): a scalar where an index belongs; the
+# pipeline, `grainbreak audit 9` and `grainbreak audit --file` give the same line
+case("paper-index-swapped-with-scalar", "paper",
+     edit("paper/equations/eq09.yaml", "2*R*(eps(i,j) - eps_p(i,j))*t(i)*n(j) + 2*R**2*",
+          "2*j*(eps(i,R) - eps_p(i,R))*t(i)*n(R) + 2*j**2*"),
+     ["eq09.yaml", "(9)", "du_et.rhs", "takes an index", "'R'"],
+     cli=lambda work: [["audit", "9"], ["audit", "--file", str(work / "paper/equations/eq09.yaml")]])
 
 # every CLI command, bad arguments (breakage has its own table in tests/test_cli.py)
 case("cli-no-command", "cli", [], ["required: command"])
@@ -220,6 +227,9 @@ case("cli-curve-choice-bogus", "cli", ["curve", "--choice", "broken_contact_tens
 case("cli-breakage-printed-incremental", "cli", ["breakage", "--equations", "printed", "--solver", "incremental"],
      ["--equations printed", "--solver closed"])
 case("cli-breakage-rotations-bogus", "cli", ["breakage", "--rotations", "spinning"], ["--rotations", "'free', 'locked'"])
+case("cli-audit-not-an-equation", "cli", ["audit", "99"], ["audit '99'", "not an equation number", "1-57"])
+case("cli-audit-unknown-item", "cli", ["audit", "35", "--item", "K9"], ["--item K9", "allowed:", "K1e"])
+case("cli-audit-file-missing", "cli", ["audit", "--file", "nope.yaml"], ["--file nope.yaml", "file not found"])
 
 # the LAMMPS cross-check: its config section and its command (refused before LAMMPS is loaded)
 case("config-crosscheck-checks-zero", "config", cfg_set("crosscheck.checks", 0),
@@ -307,7 +317,7 @@ def test_bad_input_is_refused_cleanly(work, kind, change, needles, cli, capsys, 
             assert "rule " not in r.output and "jobid" not in r.output, "a job was started"
         argvs = {"config": [["breakage", "--config", str(work / CONFIG)], ["curve", "--config", str(work / CONFIG)]],
                  "text": [["breakage", "--config", str(work / CONFIG)], ["curve", "--config", str(work / CONFIG)]],
-                 "paper": [["breakage", "--equations", "printed"]] if cli else [],
+                 "paper": cli(work) if callable(cli) else [["breakage", "--equations", "printed"]] if cli else [],
                  "cli": [change]}[kind]
         for argv in argvs:
             rc, out, err = run_cli(argv, capsys)

@@ -26,7 +26,7 @@ TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/deri
            "results/errata/errata.json", "results/errata/errata.md", "results/errata/errata.html")
 ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
 SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
-BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
+BENCH_JOBS = {"work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}
 SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
@@ -152,6 +152,37 @@ def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
         assert set(job_stats(dry.output)) - {"all"} == expected, job_stats(dry.output)
     finally:
         path.write_text(original)
+    assert "Nothing to be done" in snakemake(work, "-j2", "-n").output
+
+
+def test_editing_one_equation_rechecks_only_its_changed_items(built):
+    """Issue #14: a note of (30) edited -> the audit checks nothing again (a note is not part of the
+    check), a formula of (30) edited -> that item alone (the others come from the per-item cache, in
+    .snakemake/grainbreak/, never in results/); checks.json is what a check of every item from nothing
+    gives."""
+    from grainbreak.audit.incremental import LAST_RUN, audit
+    from grainbreak.core.memo import Memo
+
+    work, _ = built
+    path = work / "paper/equations/eq30.yaml"
+    original = path.read_text()
+    memo = Memo(str(work / ".snakemake/grainbreak"))
+    try:
+        for edited, checked in ((original.replace("note: '", "note: '(edited) ", 1), []),
+                                (original.replace("3*u - sqrt(3)*v", "3*u + sqrt(3)*v", 1), ["30/dpsi31_du"])):
+            path.write_text(edited)
+            r = snakemake(work, "-j2")
+            assert r.returncode == 0, r.output[-3000:]
+            assert set(job_stats(r.output)) - {"all"} == ERRATA_JOBS | SHOW_JOBS | MANIFEST_JOB, job_stats(r.output)
+            assert memo.get(LAST_RUN, "check_equations")["checked"] == checked
+            checks = json.loads((work / "results/errata/checks.json").read_text())
+            fresh = audit(str(work / "paper"), str(work / "results/derivation/derivation.json"), None)
+            assert checks["entries"] == fresh.entries
+        assert not (work / "results/.snakemake").exists()
+    finally:
+        path.write_text(original)
+    r = snakemake(work, "-j2")
+    assert r.returncode == 0, r.output[-3000:]
     assert "Nothing to be done" in snakemake(work, "-j2", "-n").output
 
 

@@ -14,6 +14,7 @@ Both take a full build each (~30 s on 2 cores).
 from __future__ import annotations
 
 import base64
+import fnmatch
 import json
 import os
 import signal
@@ -48,19 +49,23 @@ def test_manifest_lists_every_file(clean_build):
     results = work / "results"
     man = json.loads((results / "manifest.json").read_text())
     files = tree_hashes(results)
-    files.pop("manifest.json")
+    for own in manifest.OWN:  # the manifest and the benchmark: file of its own job (written after it)
+        files.pop(own)
     assert set(man["artefacts"]) | set(man["not_reproducible"]) == set(files)
     assert not set(man["artefacts"]) & set(man["not_reproducible"])
     for rel, entry in man["artefacts"].items():
         assert entry["sha256"] == files[rel], rel
         assert entry["bytes"] == (results / rel).stat().st_size
     for rel, entry in man["not_reproducible"].items():
-        assert entry == {"reproducible": False, "why": manifest.NOT_REPRODUCIBLE[rel]}
+        assert entry == {"reproducible": False, "why": manifest.exception_reason(rel)}
         assert "sha256" not in entry
     # the named exceptions are the timing files, and the build makes all of them but those of a script
-    # (pipeline.json) and of the optional target crosscheck (lammps.json)
+    # (pipeline.json) and of the optional target crosscheck (lammps.json); every rule has a benchmark: file
     optional = {"benchmarks/pipeline.json", "crosscheck/lammps.json"}
-    assert set(man["not_reproducible"]) == set(manifest.NOT_REPRODUCIBLE) - optional
+    listed = {p for p in manifest.NOT_REPRODUCIBLE if any(fnmatch.fnmatchcase(r, p) for r in man["not_reproducible"])}
+    assert listed == set(manifest.NOT_REPRODUCIBLE) - optional
+    rules = {r for r in man["not_reproducible"] if r.startswith("benchmarks/rules/")}
+    assert {"benchmarks/rules/derive.tsv", "benchmarks/rules/check_equations.tsv", "benchmarks/rules/site.tsv"} <= rules
     # the report and the notebook show no timings (they live in their own files)
     for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
         text = (results / rel).read_text()
@@ -209,7 +214,7 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
 
 MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_impact", "work_precision", "study_chunk",
               "study_merge"}
-NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "mp_reference", "stress_test"}
+NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "stress_test"}
 
 
 def planned_jobs(output: str) -> set[str]:

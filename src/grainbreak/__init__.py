@@ -4,25 +4,28 @@ The package map (the one map; README and docs/glossary.md point here).  Layers, 
 module imports only from its own layer's package and from the layers below (the import-linter
 contract in pyproject.toml, run by tests/test_architecture.py):
 
-    cli        the `grainbreak` command line: breakage, curve, crosscheck
+    cli        the `grainbreak` command line: commands (breakage, curve, crosscheck), audit
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
                report_html (the errata report), site (results/report.html), studies (parameter
                studies), manifest (reproducible bytes, the one list of timing files)
-    audit      check (driver), references, compare, correction, context, indices, numeric (the
-               equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
+    audit      check (driver), references, compare, correction, edits, context, indices, numeric
+               (the equation check), incremental (per-item cache); conventions, parameters, sec3,
+               impact, claims, claims_file; entry (statuses)
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
                (engine, compare: the LAMMPS cross-check)
     generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
-    paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)
+    paper      files (paper/ read and checked, no sympy), transcription (with sympy), units
+               (dimensions), printed (printed closed forms)
     solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one
                contact-mode classification), assembly, newton, incremental, event_model, events,
                results                                                   [never imports sympy]
-    symbolic   symbols, parsing (restricted parser), derivation, codegen (numpy and mpmath code)
+    symbolic   symbols, grammar (the restricted grammar, no sympy), parsing (restricted parser),
+               derivation, codegen (numpy and mpmath code)
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
                table, Sec. 4 rules), choices, sweeps, homogenization (Sec. 3)  [never imports sympy]
-    core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy
+    core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy, memo
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
 subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the

@@ -1,33 +1,21 @@
-rule mp_reference:
-    """The derived functions in mpmath: the 50-digit reference through the same equations."""
-    input:
-        rules.derive.output.json,
-        code=code("mp_reference.py"),
-    output:
-        "results/derivation/closed_form_mp.py",
-    log:
-        "results/logs/mp_reference.log",
-    benchmark:
-        "results/benchmarks/rules/mp_reference.tsv"
-    conda:
-        "../envs/grainbreak.yaml"
-    script:
-        "../scripts/mp_reference.py"
-
-
 rule work_precision:
-    """Run time against error: closed form, event-driven path, fixed-step solver (timings)."""
+    """Run time against error: closed form, event-driven path, fixed-step solver (timings), and the
+    log-log plot of error against run time (redrawn whenever the timings are taken: one job).
+    """
     input:
         derived=rules.derive.output.code,
-        mp_code=rules.mp_reference.output[0],
+        mp_code=rules.derive.output.mp,
         code=code("work_precision.py"),
     output:
         csv="results/benchmarks/work_precision.csv",
         json="results/benchmarks/work_precision.json",
+        pdf="results/benchmarks/work_precision.pdf",
+        png="results/benchmarks/work_precision.png",
     log:
         "results/logs/work_precision.log",
     benchmark:
         "results/benchmarks/rules/work_precision.tsv"
+    priority: 5  # on the critical path of a cold build (derive -> work_precision -> report)
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -45,29 +33,11 @@ rule work_precision:
         "../scripts/work_precision.py"
 
 
-rule fig_work_precision:
-    """The log-log plot of error against run time."""
-    input:
-        "results/benchmarks/work_precision.json",
-        code=code("fig_work_precision.py"),
-    output:
-        pdf="results/benchmarks/work_precision.pdf",
-        png="results/benchmarks/work_precision.png",
-    log:
-        "results/logs/fig_work_precision.log",
-    benchmark:
-        "results/benchmarks/rules/fig_work_precision.tsv"
-    conda:
-        "../envs/grainbreak.yaml"
-    script:
-        "../scripts/fig_work_precision.py"
-
-
 rule stress_test:
     """float64 against the 50-digit reference over 12 decades of every stiffness ratio, with edges."""
     input:
         derived=rules.derive.output.code,
-        mp_code=rules.mp_reference.output[0],
+        mp_code=rules.derive.output.mp,
         code=code("stress_test.py"),
     output:
         json="results/benchmarks/stress_test.json",

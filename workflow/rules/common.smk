@@ -66,9 +66,13 @@ except GrainbreakError as exc:
 
 PAPER = "paper"
 try:  # the transcription: every file's shape and every formula's grammar (grainbreak.paper.files,
-    # no sympy: the full parse runs in the jobs), before any job
-    validate_paper(PAPER)
-    load_claims(PAPER)
+    # no sympy: the full parse runs in the jobs), before any job; memoized under the hash of paper/
+    # and of src/ (a file that passed once passes again)
+    _key = digest(SOURCE_DIGEST, tree_digest(PAPER, suffix=".yaml"))
+    if MEMO.get("paper", _key) is None:
+        validate_paper(PAPER)
+        load_claims(PAPER)
+        MEMO.put("paper", _key, True)
 except GrainbreakError as exc:
     refuse(exc)
 

@@ -1,17 +1,23 @@
 rule derive:
-    """Symbolic derivation from geometry and contact laws; numerical code generated from it."""
+    """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
+    and mpmath: the 50-digit reference).  Two threads: the energy-balance blocks of the choices and
+    the two code generators run in parallel (the first job of a cold build, alone at that time).
+    """
     input:
         code=code("derive.py"),
     output:
         json="results/derivation/derivation.json",
         tex="results/derivation/derivation.tex",
         code="results/derivation/closed_form.py",
+        mp="results/derivation/closed_form_mp.py",
     log:
         "results/logs/derive.log",
     benchmark:
         "results/benchmarks/rules/derive.tsv"
+    priority: 20  # everything but the printed closed form waits for it
     conda:
         "../envs/grainbreak.yaml"
+    threads: 2
     script:
         "../scripts/derive.py"
 

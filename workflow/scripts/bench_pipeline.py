@@ -1,16 +1,33 @@
-"""Measure the pipeline: cold full build, no-op rerun, and the rebuild after touching one figure's
-script -- in a temporary copy of this checkout -- and write results/benchmarks/pipeline.json.
+"""Measure the pipeline in a temporary copy of this checkout and write results/benchmarks/pipeline.json.
 
-    python workflow/scripts/bench_pipeline.py [--out results/benchmarks/pipeline.json]
+    python workflow/scripts/bench_pipeline.py [--repeat N] [--out results/benchmarks/pipeline.json]
 
-Not a rule of the workflow (it runs the workflow); a timing, so not byte-reproducible.
+Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/) and times
+  * cold: the full build `snakemake -j2`, with every job's wall time (its Snakemake benchmark: file,
+    results/benchmarks/rules/) and CPU time (user + system of the job's process and its children,
+    recorded by grainbreak.core.jobs under GRAINBREAK_TRACE), the critical path of the DAG (the
+    longest chain of job wall times: the build time with unlimited cores), the CPU time summed over
+    the jobs and over the whole process tree (Snakemake included);
+  * no-op: `snakemake -j2` with nothing to do;
+  * edit one equation, twice: a `note:` of paper/equations/eq30.yaml changed (the issue's example),
+    then a formula of it (a sign of its first item): the jobs that run again, the items the audit
+    checks again (the others come from its per-item cache, grainbreak.audit.incremental), the time
+    until the errata report is rewritten and the time of the whole run (the notebook, the page and
+    the manifest follow the report);
+  * edit one figure script: workflow/scripts/fig6.py changed, the jobs that run again.
+The load average is recorded before each measurement: the machine is shared, and timings are only
+comparable at low load.  Not a rule of the workflow (it runs the workflow); a timing file, so not
+byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
 """
 
 import argparse
+import ast
+import csv
 import json
 import os
-import re
+import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -18,7 +35,14 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-TARGETS = {"cold_build_s": 20.0, "noop_s": 2.0}
+TARGETS = {"cold_build_s": 15.0, "noop_s": 1.0, "edit_equation_report_s": 3.0}
+EQUATION = "paper/equations/eq30.yaml"
+#: the two edits of EQUATION: a note (the issue's example; not part of the check) and a formula (a
+#: different reading of its first item, which the audit then judges a typo)
+EDITS = {"edit_equation_note": ("note: '", "note: '(edited) "),
+         "edit_equation_formula": ("3*u - sqrt(3)*v", "3*u + sqrt(3)*v")}
+REPORT = "results/errata/errata.html"
+MEMO_LAST_RUN = ".snakemake/grainbreak/last_run"  # grainbreak.core.memo: the audit's last run
 
 
 def files():
@@ -27,37 +51,174 @@ def files():
     return sorted({f.decode() for f in out.split(b"\0") if f})
 
 
-def run(cwd, *args):
+def fresh_copy(tmp):
+    work = Path(tmp) / "repo"
+    for rel in files():
+        src = ROOT / rel
+        if src.exists() and not rel.startswith("results/"):
+            (work / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, work / rel)
+    return work
+
+
+def snakemake(cwd, *args, trace=None, watch=None):
+    """Run `snakemake -j2 ARGS` in cwd: (wall s, CPU s of the process tree, jobs run, s until `watch`
+    (a file) was rewritten or None)."""
+    env = dict(os.environ)
+    if trace:
+        env["GRAINBREAK_TRACE"] = str(trace)
+    before = (cwd / watch).stat().st_mtime_ns if watch and (cwd / watch).exists() else None
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "snakemake", "-j2", *args], cwd=cwd, capture_output=True, text=True)
+    p = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", "--benchmark-extended", *args], cwd=cwd,
+                         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    seen = None
+    while p.poll() is None:
+        if watch and seen is None and (cwd / watch).exists() and (cwd / watch).stat().st_mtime_ns != before:
+            seen = time.perf_counter() - t
+        time.sleep(0.01)
     dt = time.perf_counter() - t
-    if r.returncode != 0:
-        raise SystemExit(f"snakemake {' '.join(args)} failed:\n{r.stderr[-3000:]}")
-    jobs = sorted(set(re.findall(r"^\s*(?:local)?rule (\w+):\s*$", r.stdout + r.stderr, re.M)) - {"all"})
-    return dt, jobs
+    out = p.stdout.read()
+    if p.returncode != 0:
+        raise SystemExit(f"snakemake {' '.join(args)} failed:\n{out[-3000:]}")
+    ru2 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (ru2.ru_utime - ru.ru_utime) + (ru2.ru_stime - ru.ru_stime)
+    jobs = sorted(json.loads(f.read_text())["job"] for f in Path(trace).glob("*.json")) if trace else []
+    if watch and seen is None and (cwd / watch).stat().st_mtime_ns != before:
+        seen = dt
+    return dt, cpu, jobs, seen
+
+
+def job_name(rule, wildcards):
+    return rule + "".join(f"[{k}={v}]" for k, v in sorted(wildcards.items()))
+
+
+def dag(cwd):
+    """The jobs of a full build and their dependencies: {job: [jobs it needs]}."""
+    r = subprocess.run([sys.executable, "-m", "snakemake", "--forceall", "--d3dag"], cwd=cwd, capture_output=True,
+                       text=True, check=True)
+    d = json.loads(r.stdout[r.stdout.index("{"):])
+    names = {}
+    for n in d["nodes"]:
+        lines = n["value"]["label"].split("\n")
+        wc = dict(line.split(": ", 1) for line in lines[1:] if ": " in line)
+        names[n["id"]] = job_name(n["value"]["rule"], wc)
+    needs = {name: [] for name in names.values()}
+    for e in d["edges"]:
+        needs[names[e["v"]]].append(names[e["u"]])
+    return needs
+
+
+def rule_benchmarks(results):
+    """{job: wall s} from the benchmark: files (--benchmark-extended: rule and wildcards recorded)."""
+    out = {}
+    for f in (results / "benchmarks" / "rules").rglob("*.tsv"):
+        with open(f) as fh:
+            for row in csv.DictReader(fh, delimiter="\t"):
+                text = row.get("wildcards") or ""
+                wc = ast.literal_eval(text) if text.startswith("{") else {}
+                out[job_name(row["rule_name"], wc)] = float(row["s"])
+    return out
+
+
+def critical_path(needs, wall):
+    memo = {}
+
+    def longest(job):
+        if job not in memo:
+            best = max((longest(d) for d in needs.get(job, [])), key=lambda x: x[0], default=(0.0, []))
+            memo[job] = (best[0] + wall.get(job, 0.0), best[1] + [job])
+        return memo[job]
+
+    total, path = max((longest(j) for j in needs), key=lambda x: x[0])
+    return {"s": round(total, 3), "jobs": [j for j in path if j in wall],
+            "job_s": {j: round(wall[j], 3) for j in path if j in wall}}
+
+
+def traces(trace):
+    return {json.loads(f.read_text())["job"]: json.loads(f.read_text()).get("cpu_s") for f in Path(trace).glob("*.json")}
+
+
+def spread(values):
+    v = sorted(values)
+    return {"runs_s": [round(x, 3) for x in values], "min_s": round(v[0], 3), "median_s": round(statistics.median(v), 3),
+            "max_s": round(v[-1], 3)}
+
+
+def one_repeat(tmp, k):
+    work = fresh_copy(tmp)
+    needs = dag(work)
+    rec = {"load_before": {}}
+    rec["load_before"]["cold"] = os.getloadavg()
+    cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
+    wall = rule_benchmarks(work / "results")
+    cpu = traces(Path(tmp) / f"trace-cold-{k}")
+    rec["cold"] = {"s": cold, "jobs": cold_jobs, "process_tree_cpu_s": round(cold_cpu, 3),
+                   "jobs_cpu_s": round(sum(v for v in cpu.values() if v), 3),
+                   "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
+                   "critical_path": critical_path(needs, wall)}
+    noops = []
+    for i in range(3):
+        rec["load_before"][f"noop{i}"] = os.getloadavg()
+        noops.append(snakemake(work)[0])
+    rec["noop"] = noops
+    eq = work / EQUATION
+    for kind, (old, new) in EDITS.items():
+        text = eq.read_text()
+        assert old in text, f"{EQUATION}: {old!r} not found"
+        eq.write_text(text.replace(old, new, 1))
+        rec["load_before"][kind] = os.getloadavg()
+        t, _, jobs, report = snakemake(work, trace=Path(tmp) / f"trace-{kind}-{k}", watch=REPORT)
+        last = {}
+        for f in (work / MEMO_LAST_RUN).rglob("*.json"):
+            last = json.loads(f.read_text())
+        rec[kind] = {"s": t, "report_s": report, "jobs": jobs, "items_checked": last.get("checked"),
+                     "items_from_cache": last.get("from_cache")}
+    script = work / "workflow/scripts/fig6.py"
+    script.write_text(script.read_text() + "\n# edited\n")
+    rec["load_before"]["edit_fig6"] = os.getloadavg()
+    t, _, jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-fig6-{k}")
+    rec["edit_fig6_script"] = {"s": t, "jobs": jobs}
+    return rec
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=str(ROOT / "results/benchmarks/pipeline.json"))
+    ap.add_argument("--repeat", type=int, default=2, help="fresh copies to measure (default 2)")
     args = ap.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        work = Path(tmp) / "repo"
-        for rel in files():
-            src = ROOT / rel
-            if src.exists():
-                (work / rel).parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy2(src, work / rel)
-        cold, cold_jobs = run(work)
-        noop, noop_jobs = run(work)
-        script = work / "workflow/scripts/fig6.py"
-        script.write_text(script.read_text() + "\n# edited\n")
-        edit, edit_jobs = run(work)
-    out = {"cold_build_s": round(cold, 3), "cold_jobs": cold_jobs, "noop_s": round(noop, 3), "noop_jobs": noop_jobs,
-           "edit_fig6_script_s": round(edit, 3), "edit_fig6_script_jobs": edit_jobs, "targets": TARGETS,
-           "meets": {"cold_build": cold <= TARGETS["cold_build_s"], "noop": noop <= TARGETS["noop_s"],
-                     "edit_runs_only_fig6_and_its_readers": set(edit_jobs) == {"fig6", "notebook", "site"}},
-           "cores": os.cpu_count(), "python": sys.version.split()[0]}
+    reps = []
+    for k in range(args.repeat):
+        with tempfile.TemporaryDirectory() as tmp:
+            reps.append(one_repeat(tmp, k))
+    last = reps[-1]
+    cold = spread([r["cold"]["s"] for r in reps])
+    noop = spread([x for r in reps for x in r["noop"]])
+    edits = {}
+    for kind in EDITS:
+        edits[kind] = {"file": EQUATION, "edit": EDITS[kind], "report_rebuilt": spread([r[kind]["report_s"] for r in reps]),
+                       "whole_run": spread([r[kind]["s"] for r in reps]), "jobs": last[kind]["jobs"],
+                       "items_checked": last[kind]["items_checked"], "items_from_cache": last[kind]["items_from_cache"]}
+    fig6 = spread([r["edit_fig6_script"]["s"] for r in reps])
+    per_job = last["cold"]["per_job"]
+    out = {
+        "about": __doc__.split("\n\n")[0],
+        "targets": TARGETS,
+        "cold_build": {**cold, "jobs": last["cold"]["jobs"], "critical_path": last["cold"]["critical_path"],
+                       "cpu_s": {"jobs_sum": [r["cold"]["jobs_cpu_s"] for r in reps],
+                                 "process_tree": [r["cold"]["process_tree_cpu_s"] for r in reps]},
+                       "per_job": dict(sorted(per_job.items(), key=lambda kv: -(kv[1]["cpu_s"] or 0)))},
+        "noop": noop,
+        **edits,
+        "edit_fig6_script": {**fig6, "jobs": last["edit_fig6_script"]["jobs"]},
+        "meets": {"cold_build": cold["median_s"] <= TARGETS["cold_build_s"], "noop": noop["median_s"] <= TARGETS["noop_s"],
+                  **{f"{kind}_report": edits[kind]["report_rebuilt"]["median_s"] <= TARGETS["edit_equation_report_s"]
+                     for kind in EDITS},
+                  "edit_fig6_runs_only_fig6_and_its_readers":
+                      set(last["edit_fig6_script"]["jobs"]) == {"fig6", "notebook", "site", "manifest"}},
+        "load_average_before": [r["load_before"] for r in reps],
+        "cores": os.cpu_count(), "python": sys.version.split()[0],
+    }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
     print(json.dumps(out, indent=1, sort_keys=True))

@@ -5,7 +5,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -26,3 +26,4 @@ write_json(snakemake.output[0], {
 # what was checked again (not part of results/: a cache-hit count would differ between builds)
 memo.put(LAST_RUN, "check_equations", {"checked": result.checked, "from_cache": result.cached,
                                        "seconds": round(result.seconds, 3)})
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

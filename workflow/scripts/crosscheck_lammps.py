@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -13,3 +13,4 @@ from grainbreak.verify.lammps.compare import crosscheck
 
 settings = cfg["crosscheck"]
 write_json(snakemake.output[0], crosscheck(resolve(cfg, settings["parameter_set"]), settings))
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

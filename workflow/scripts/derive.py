@@ -1,15 +1,18 @@
-"""Rule derive: the sympy derivation -> artefact JSON + LaTeX + generated numerical module."""
+"""Rule derive: the sympy derivation -> artefact JSON + LaTeX + the generated numerical modules (numpy,
+and mpmath: the 50-digit reference), using the rule's threads."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
 from grainbreak.generated.keys import derivation_inputs, inputs_key
 from grainbreak.symbolic import codegen, derivation
 
-der = derivation.derive()
+der = derivation.derive(workers=snakemake.threads)
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
-codegen.generate(snakemake.output.json, snakemake.output.code, key=inputs_key(derivation_inputs()))
+codegen.generate_both(snakemake.output.json, snakemake.output.code, snakemake.output.mp,
+                      key=inputs_key(derivation_inputs()), workers=snakemake.threads)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

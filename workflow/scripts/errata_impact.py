@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -34,3 +34,4 @@ write_json(snakemake.output[0], {
     "extra_entries": [e.to_dict() for e in extra + sec3],
     "summary": summary,
 })
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

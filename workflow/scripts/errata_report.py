@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -29,3 +29,4 @@ rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json
 write_json(snakemake.output.json, rep)
 write_text(snakemake.output.md, to_markdown(rep))
 write_text(snakemake.output.html, to_html(rep))
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -16,3 +16,4 @@ fig = cfg["figures"]["fig5"]
 data = fig5_data(load_module(snakemake.input.derived), load_module(snakemake.input.printed),
                  resolve(cfg, fig["parameter_set"]), resolve_choices(cfg), fig["delta_max_over_delta_b"])
 write_json(snakemake.output[0], data)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

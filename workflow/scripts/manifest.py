@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -12,3 +12,4 @@ import os
 from grainbreak.outputs import manifest
 
 manifest.write(os.path.dirname(snakemake.output[0]), snakemake.output[0])
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

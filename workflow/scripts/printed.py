@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -18,3 +18,4 @@ der = printed.build(paper_dir=paper_dir)
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
 key = inputs_key(printed_inputs(paper_dir, printed.USED))
 codegen.generate(snakemake.output.json, snakemake.output.code, key=key)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

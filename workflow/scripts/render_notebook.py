@@ -4,7 +4,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -47,3 +47,4 @@ exporter = HTMLExporter(template_name="lab", embed_images=True, exclude_input_pr
 body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": "grainbreak notebook"}})
 with open(snakemake.output.html, "w") as fh:
     fh.write(body)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

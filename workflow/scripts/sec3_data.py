@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -14,3 +14,4 @@ from grainbreak.outputs.figdata import sec3_data
 data = sec3_data(cfg, snakemake.wildcards.fig, load_module(snakemake.input.derived),
                  load_module(snakemake.input.printed))
 write_json(snakemake.output[0], data)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

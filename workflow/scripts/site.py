@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -17,3 +17,4 @@ studies = {os.path.basename(os.path.dirname(png)): (png, summ)
 page = site_html("results", snakemake.input.figures, studies, notebook=snakemake.input.get("notebook"),
                  errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision)
 write_text(snakemake.output[0], page)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -20,3 +20,4 @@ summary = res["summary"]
 timing = {"seconds_reference": summary.pop("seconds_reference"), "processes": snakemake.threads}
 write_json(snakemake.output.json, summary, default=str)  # reproducible: errors, statuses, condition numbers
 write_json(snakemake.output.timing, timing)  # the run time: not byte-reproducible, by design
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

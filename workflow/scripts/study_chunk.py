@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -19,3 +19,4 @@ for point in studies.chunk(study, int(snakemake.wildcards.chunk)):
     rows.append(row)
     curves.append(curve)
 write_json(snakemake.output[0], {"rows": rows, "curves": curves}, default=float)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

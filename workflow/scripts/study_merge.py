@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -31,3 +31,4 @@ else:  # a study of one chunk: evaluate it here
 write_csv(snakemake.output.csv, rows)
 write_json(snakemake.output.summary, studies.summarize(name, study, rows), default=float)
 plot_study(name, study, rows, curves, snakemake.output.pdf, snakemake.output.png)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -1,15 +1,19 @@
-"""Rule work_precision: run time against error (timings: not byte-reproducible, by design)."""
+"""Rule work_precision: run time against error (timings: not byte-reproducible, by design), and its
+log-log plot (one job: the plot is redrawn whenever the timings are taken again)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
+
+import json
 
 from grainbreak.core.jsonio import write_csv, write_json
 from grainbreak.generated.loader import load_module
 from grainbreak.model.parameters import resolve, resolve_choices
+from grainbreak.outputs.plots import plot_work_precision
 from grainbreak.verify import benchmark
 from grainbreak.verify.stress_cases import constants_of
 
@@ -35,3 +39,6 @@ summary["meets"] = {
     "throughput": thr["sets_per_s"] >= 1e7,
 }
 write_json(snakemake.output.json, summary)
+# the plot is drawn from the file as written (the same numbers a separate job would read)
+plot_work_precision(json.load(open(snakemake.output.json)), snakemake.output.pdf, snakemake.output.png)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

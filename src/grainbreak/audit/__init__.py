@@ -7,9 +7,11 @@ from ..core.lazy import exports
 __all__, __getattr__, __dir__ = exports(__name__, {
     "entry": ["STATUSES", "ERRATA", "Entry"],
     "check": ["run", "check_item"],
+    "incremental": ["audit"],
     "conventions": ["extra_entries"],
     "parameters": ["parameter_entries"],
     "sec3": ["sec3_entries"],
     "impact": ["impacts", "validity_at_paper_sets"],
-    "claims": ["load_claims", "evaluate_claims"],
+    "claims": ["evaluate_claims"],
+    "claims_file": ["load_claims"],
 })

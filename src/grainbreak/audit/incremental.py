@@ -2,18 +2,20 @@
 from, so that an edit of one equation file re-checks only the items whose result can change.
 
 The key of an item (`item_key`) hashes
-  * the code that checks it: every source file of the import closure of this module (the checking
-    code, grainbreak.core.imports), so that an edit of the checking code re-checks everything;
+  * the code that checks it: every source file of the import closure of the checking code
+    (grainbreak.audit.check, grainbreak.core.imports), so that an edit of it re-checks everything;
   * the derivation artefact (results/derivation/derivation.json, its bytes) and paper/symbols.yaml
     (units, LaTeX names), so that a new derivation or symbol table re-checks everything;
-  * the item as transcribed (its YAML mapping: lhs, rhs, note, ...) and its equation's id and
-    transcription notes;
-  * the equations its reference is built from, as transcribed (grainbreak.audit.references.reads:
-    declared by each reference builder, and the only printed equations the builder can see) -- (56)
-    reads (11), (57) reads (12); every other reference comes from the derivation or the code.
-An item is checked on its own (its random points are its own, grainbreak.audit.context), so a cached
-entry is the entry a full run gives.  The entries not of one item (conventions, text) are keyed by the
-code and the derivation.
+  * the item as transcribed (its YAML mapping: lhs, rhs, expr, condition, free) and its equation's id;
+  * the equations its reference is built from, as transcribed (grainbreak.audit.dependencies: (56)
+    reads (11), (57) reads (12); every other reference comes from the derivation or the code).
+Notes (an item's `note`, an equation's `transcription_notes`) do not enter the check: they are not
+in the key, and a cached entry gets the current ones.  An item is checked on its own (its random points
+are its own, grainbreak.audit.context), so a cached entry is the entry a full run gives.  The entries
+not of one item (conventions, text) are keyed by the code and the derivation.
+
+Only the items to check need sympy: the rest (reading the files, the keys, the cache) is light, so
+that a rebuild whose items all come from the cache costs a fraction of a second.
 
 The cache is a grainbreak.core.memo.Memo: the pipeline's lives in .snakemake/grainbreak/ (never in
 results/, never committed), the command line's (`grainbreak audit`) in the per-user cache.
@@ -29,17 +31,16 @@ from dataclasses import dataclass, field
 from ..core.memo import Memo, digest, file_digest
 from ..generated.keys import code_files, inputs_key
 from ..paper import files
-from ..paper.transcription import load_equation, load_symbols
-from ..symbolic import derivation
-from .check import check_item
-from .context import Context
-from .conventions import extra_entries
-from .references import dependents, reads
+from ..paper.files import load_symbols
+from .dependencies import dependents, reads
 
 __all__ = ["AUDIT_CODE", "Audit", "code_key", "item_key", "audit", "light_equations", "LAST_RUN"]
 
-#: the module whose import closure is the checking code (this one: check, references, ...)
-AUDIT_CODE = ("grainbreak.audit.incremental",)
+#: the modules whose import closure is the checking code (check: references, compare, correction, ...;
+#: conventions: the entries not of one item)
+AUDIT_CODE = ("grainbreak.audit.check", "grainbreak.audit.conventions", "grainbreak.audit.incremental")
+#: the keys of an item's mapping that do not enter its check (copied into the cached entry)
+NOTES = ("note",)
 #: the memo entry naming the items the last pipeline run checked (what workflow/scripts/bench_pipeline.py lists)
 LAST_RUN = "last_run"
 
@@ -52,10 +53,14 @@ def _canon(obj) -> str:
     return json.dumps(obj, sort_keys=True, default=str)
 
 
+def _checked(raw) -> dict:
+    return {k: v for k, v in raw.items() if k not in NOTES}
+
+
 def item_key(code, derivation_digest, symbols_digest, eq, item, deps) -> str:
     """The cache key of one item (module docstring); deps: {equation id: Equation} of reads(...)."""
-    return digest("item", code, derivation_digest, symbols_digest, eq.id, _canon(eq.transcription_notes),
-                  _canon(item.raw), *[_canon([d, [it.raw for it in deps[d].items.values()]]) for d in sorted(deps)])
+    return digest("item", code, derivation_digest, symbols_digest, eq.id, _canon(_checked(item.raw)),
+                  *[_canon([d, [_checked(it.raw) for it in deps[d].items.values()]]) for d in sorted(deps)])
 
 
 @dataclass
@@ -110,24 +115,23 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
     extra_key = digest("conventions", code, der_digest)
     extra_hit = memo.get("audit", extra_key) if (memo is not None and conventions) else None
     if missing or (conventions and extra_hit is None):
-        derived = derivation.Lazy(derivation_path)
-        symbols = load_symbols(paper_dir)
-        need = sorted({e for e, _, _ in missing} | {d for e, n, _ in missing for d in reads(e, n)}, key=int)
-        names = set(symbols)
-        eqs = {e: load_equation(paths[e], names) for e in need}
-        ctx = Context(derived, symbols, eqs)
-        for eid, name, key in missing:
-            entry = json.loads(json.dumps(check_item(eqs[eid], eqs[eid].items[name], ctx).to_dict()))
+        computed, extra_new = _check(paper_dir, derivation_path, paths, missing, conventions and extra_hit is None)
+        for (eid, name, key), entry in zip(missing, computed):
             found[key] = entry
             out.checked.append(f"{eid}/{name}")
             if memo is not None:
                 memo.put("audit", key, entry)
-        if conventions and extra_hit is None:
-            extra_hit = json.loads(json.dumps([e.to_dict() for e in extra_entries(derived)]))
+        if extra_new is not None:
+            extra_hit = extra_new
             out.checked.append("conventions")
             if memo is not None:
                 memo.put("audit", extra_key, extra_hit)
-    out.entries = [found[k] for _, _, k in wanted] + (list(extra_hit) if conventions else [])
+    out.entries = []
+    for eid, name, key in wanted:  # the notes as they are now (not part of the check)
+        raw = light[eid].items[name].raw
+        out.entries.append({**found[key], "note": str(raw.get("note", "")),
+                            "transcription_notes": list(light[eid].transcription_notes)})
+    out.entries += list(extra_hit) if conventions else []
     out.cached = len(wanted) - len(missing)
     out.seconds = time.perf_counter() - t0
     if memo is not None and prune:
@@ -136,3 +140,22 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
             if k not in keep:
                 memo.remove("audit", k)
     return out
+
+
+def _check(paper_dir, derivation_path, paths, missing, conventions):
+    """Check the missing items (and, if asked, the entries not of one item) with sympy: (entry dicts,
+    convention entries or None).  The symbolic layer is imported here, where it is needed."""
+    from ..paper.transcription import load_equation
+    from ..symbolic import derivation
+    from .check import check_item
+    from .context import Context
+    from .conventions import extra_entries
+
+    derived = derivation.Lazy(derivation_path)
+    symbols = load_symbols(paper_dir)
+    need = sorted({e for e, _, _ in missing} | {d for e, n, _ in missing for d in reads(e, n)}, key=int)
+    eqs = {e: load_equation(paths[e], set(symbols)) for e in need}
+    ctx = Context(derived, symbols, eqs)
+    entries = [json.loads(json.dumps(check_item(eqs[e], eqs[e].items[n], ctx).to_dict())) for e, n, _ in missing]
+    extra = json.loads(json.dumps([e.to_dict() for e in extra_entries(derived)])) if conventions else None
+    return entries, extra

@@ -15,6 +15,7 @@ from ..model import contact as cl
 from ..symbolic.parsing import parse
 from ..symbolic.symbols import S
 from .context import Expected, sub
+from .dependencies import FROM_PRINTED, dependents, reads
 from .indices import THC, X1, X2, ctx_sec3, integrate_period
 
 __all__ = ["REFERENCES", "homogeneous_contact", "reads", "dependents"]
@@ -128,13 +129,12 @@ def _build_11_12(which):
 
 
 def _build_from_printed(eid, item, reference, phi=True):
-    """Steps of the paper's own argument: (56) from (11), (57) from (12).  The printed equation the
-    reference is built from is declared (`reads`): the check of this item depends on that file."""
+    """Steps of the paper's own argument: (56) from (11), (57) from (12) (declared in
+    grainbreak.audit.dependencies.FROM_PRINTED: the check of this item depends on that file)."""
     def build(ctx):
         src = ctx.eqs[eid].items[item]
         return Expected(("printed", src), reference, mode="index",
                         assumptions=["Phi = N/(2 pi) as stated before (56)"] if phi else [])
-    build.reads = (eid,)
     return build
 
 
@@ -314,19 +314,5 @@ REFERENCES = {
                              "(48) at theta13"),
     ("56", "Phi"): lambda ctx: Expected(S("N") / (2 * sp.pi), "isotropic density normalised to N contacts: "
                                         "int_0^2pi Phi = N"),
-    ("56", "sigma"): _build_from_printed("11", "sigma", "(11) with Phi = N/(2 pi), integrals done"),
-    ("57", "mu"): _build_from_printed("12", "mu", "(12) with Phi = N/(2 pi), integrals done"),
+    **{k: _build_from_printed(*src) for k, src in FROM_PRINTED.items()},
 }
-
-
-def reads(eid, item) -> tuple:
-    """The printed equations (ids) the reference of item (eid, item) is built from, besides the item
-    itself: declared by its builder (`reads`), and the only ones the builder can see
-    (grainbreak.audit.context.Context.view).  () for a reference from the derivation or the code."""
-    return tuple(getattr(REFERENCES.get((eid, item)), "reads", ()))
-
-
-def dependents(eid) -> list:
-    """The items whose reference is built from the printed equation eid (who must be checked again
-    when eq<eid>.yaml changes, besides its own items)."""
-    return sorted(k for k in REFERENCES if eid in reads(*k))

@@ -12,11 +12,12 @@ an edit of any of them re-runs the job, and an edit of anything else does not.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import json
 import os
 import sys
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "Recording"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "Recording"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
@@ -83,3 +84,16 @@ def start(snakemake) -> dict:
 
         atexit.register(dump)
     return cfg
+
+
+def finish():
+    """The last line of every job script: run the exit handlers (the trace record, logging, process
+    pools), flush stdout and the log, and end the process without tearing the interpreter down --
+    freeing every module's objects costs up to half a second of CPU in a job that has loaded sympy or
+    matplotlib, and the job has nothing left to do.  Reached only when the script got there: an
+    exception or sys.exit before it ends the process as usual (with its exit code)."""
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr, sys.__stdout__, sys.__stderr__):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    os._exit(0)

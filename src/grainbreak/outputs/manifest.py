@@ -14,7 +14,7 @@ import os
 
 from ..core.jsonio import write_json
 
-__all__ = ["MANIFEST", "TIMINGS", "NOT_REPRODUCIBLE", "TIMING_FILES", "exception_reason", "sha256", "tree", "build",
+__all__ = ["MANIFEST", "OWN", "TIMINGS", "NOT_REPRODUCIBLE", "TIMING_FILES", "exception_reason", "sha256", "tree", "build",
            "write", "compare"]
 
 MANIFEST = "manifest.json"
@@ -31,7 +31,11 @@ TIMINGS = {
                                  False),
     "crosscheck/lammps.json": ("wall times of LAMMPS and the solver, speed ratio (the optional target crosscheck; "
                                "the rest of the record is reproducible)", False),
+    "benchmarks/rules/*": ("timings (each rule's Snakemake benchmark: file: wall time, memory, CPU of its job)",
+                           False),
 }
+#: the manifest's own files: not listed (the manifest job's benchmark is written after it ran)
+OWN = (MANIFEST, "benchmarks/rules/manifest.tsv")
 NOT_REPRODUCIBLE = {pattern: why for pattern, (why, _) in TIMINGS.items()}
 #: the timing files the errata report points to (results/-relative)
 TIMING_FILES = tuple(pattern for pattern, (_, linked) in TIMINGS.items() if linked)
@@ -53,14 +57,14 @@ def sha256(path: str) -> str:
 
 
 def tree(results_dir: str) -> dict:
-    """results/-relative path (with /) -> sha256, for every file under results_dir but the manifest."""
+    """results/-relative path (with /) -> sha256, for every file under results_dir but the manifest's own."""
     out = {}
     for root, dirs, files in os.walk(results_dir):
         dirs.sort()
         for name in files:
             path = os.path.join(root, name)
             rel = os.path.relpath(path, results_dir).replace(os.sep, "/")
-            if rel != MANIFEST:
+            if rel not in OWN:
                 out[rel] = sha256(path)
     return dict(sorted(out.items()))
 

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import multiprocessing
 import os
+from concurrent.futures import ProcessPoolExecutor
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
@@ -20,7 +22,7 @@ from sympy.printing.pycode import MpmathPrinter
 from ..core.jsonio import write_text
 from .derivation import load
 
-__all__ = ["GROUPS", "generate", "generate_mp", "emit_functions", "digest"]
+__all__ = ["GROUPS", "generate", "generate_mp", "generate_both", "emit_functions", "digest"]
 
 #: Functions returning several quantities at once with shared subexpressions (vectorized use).
 GROUPS = {"breakage_point": ("Delta_b_tension", "Delta_b_shear", "k_pre")}
@@ -98,6 +100,19 @@ def generate_mp(json_path, py_path, names=None, key=""):
     lines += ["FUNCTIONS = {", *table, "}", ""]
     os.makedirs(os.path.dirname(os.path.abspath(py_path)), exist_ok=True)
     write_text(py_path, "\n".join(lines))
+
+
+def generate_both(json_path, py_path, mp_path, key="", workers=1):
+    """The numpy and the mpmath module of one artefact (the same files as generate() and
+    generate_mp()); with workers > 1 the mpmath one in a second process, at the same time."""
+    if workers < 2:
+        generate(json_path, py_path, key=key)
+        generate_mp(json_path, mp_path, key=key)
+        return
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+        mp_done = pool.submit(generate_mp, json_path, mp_path, key=key)
+        generate(json_path, py_path, key=key)
+        mp_done.result()
 
 
 def emit_functions(exprs, meta, printer, names=None, wrap=lambda code, args: code):

@@ -18,6 +18,8 @@ and LaTeX) and `grainbreak.codegen` turns it into sympy-free numerical code.
 from __future__ import annotations
 
 import json
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -107,7 +109,9 @@ def symmetric_kinematics(q):
     return sub
 
 
-def derive() -> Derivation:
+def derive(workers: int = 1) -> Derivation:
+    """The derivation (module docstring).  workers > 1: the energy-balance blocks of the choices in
+    that many processes (the same quantities, in the same order)."""
     out = Derivation()
     R, Delta, u, v, theta = S("R"), S("Delta"), S("u"), S("v"), S("theta")
     q = dof_symbols()
@@ -136,6 +140,12 @@ def derive() -> Derivation:
     out.add("k_pre", sp.factor(sp.cancel(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta)),
                     "secant stiffness F / Delta of the elastic stage", "34")
     lin = {u: K1e * Delta, v: K2e * Delta}
+    # The energy-balance blocks of the choices need only psi_before and lin: with workers > 1 they
+    # start now, in other processes, while this one goes on (the same quantities, added in order).
+    psi_before = sp.expand(psi_pre)
+    keys = [(choice, tension) for choice in THETA_B_ENERGY for tension in BROKEN_CONTACT_TENSION]
+    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) if workers > 1 else None
+    blocks = [pool.submit(energy_balance, k, psi_before, lin) for k in keys] if pool else None
     for c in CONTACTS:
         tag = c.name.replace("-", "")
         for kind in ("n", "s"):
@@ -161,53 +171,71 @@ def derive() -> Derivation:
     out.add("Delta_b_shear", sp.factor(C_S / (k1s * out["rs_43"])),
             "signed Delta at which F^s(4-3) = C_S (|F^s(4-2)| equal by symmetry; sign by |.|)", "37")
 
-    # --- energy balance at breakage (38)-(41) -------------------------------------------
+    # --- energy balance at breakage (38)-(41), one block per choice --------------------
+    out.add("psi_before", psi_before, "free energy just before breakage (u, v, Delta)", "39")
+    blocks = [b.result() for b in blocks] if pool else [energy_balance(k, psi_before, lin) for k in keys]
+    if pool:
+        pool.shutdown()
+    for quantities in blocks:
+        for args in quantities:
+            out.add(*args)
+    return out
+
+
+def energy_balance(key, psi_before, lin):
+    """The quantities of (38)-(43) under one choice (theta_b_energy, broken_contact_tension): psi
+    just after breakage, the coefficients of psi_after - psi_before in theta, theta_b, F just after
+    breakage.  Returns (name, expr, meaning, eq) in the order they are added."""
+    choice, tension = key
+    R, Delta, theta = S("R"), S("Delta"), S("theta")
+    q = dof_symbols()
+    sym = symmetric_kinematics(q)
     # Disc rotations of assumption 3 and (38): discs 4 and 1 clockwise by theta, disc 3
     # counter-clockwise by theta, disc 2 fixed.
     rot = {q[4][2]: -theta, q[1][2]: -theta, q[3][2]: theta, q[2][2]: 0}
     sym_rot = {**{k: val for k, val in sym.items() if k not in rot}, **rot}
-    psi_before = out.add("psi_before", sp.expand(psi_pre), "free energy just before breakage (u, v, Delta)", "39")
-    for choice in THETA_B_ENERGY:
-        for tension in BROKEN_CONTACT_TENSION:
-            psi_after = 0
-            for c in CONTACTS:
-                broken_tension = tension == "none" and c.name == "3-2"
-                if choice == "paper_38":
-                    # (38) names the relative rotations of 4-3 and 3-1 only, and the shear
-                    # displacements keep their values (no R(omega_a+omega_b) term).
-                    e = contact_energy(c, q, R, "post", drop_normal=broken_tension, moment=False).subs(sym)
-                    if c.name in ("4-3", "3-1"):
-                        km = stiffness(c, "post")[2]
-                        dw = cl.relative_rotation(*(rot[q[d][2]] for d in (c.a, c.b)))
-                        e += km * R**2 * dw**2 / 2
-                else:
-                    e = contact_energy(c, q, R, "post", drop_normal=broken_tension).subs(sym_rot)
-                psi_after += e
-            key = f"{choice}__{tension}"
-            psi_after = out.add(f"psi_after__{key}", sp.expand(psi_after),
-                                f"free energy just after breakage ({choice}, broken tension: {tension})", "40")
-            # psi_before = psi_after at the same u, v, Delta: a quadratic a th^2 + b th + c = 0.
-            # Take the theta-coefficients in (u, v, Delta) first, then insert u = K1e Delta, v = K2e
-            # Delta into those small expressions (expanding the substituted energy is far slower).
-            gap = sp.Poly(sp.expand(psi_after - psi_before), theta)
-            a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
-            a1 = sp.factor(sp.cancel(a1.subs(lin) / Delta))
-            a0 = sp.factor(sp.cancel(a0.subs(lin) / Delta**2))
-            out.add(f"theta_quad_a__{key}", sp.factor(a2), "theta^2 coefficient of psi_after - psi_before", "41")
-            out.add(f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41")
-            out.add(f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41")
-            out.add(f"theta_rad__{key}", sp.factor(sp.cancel(-a0 / a2)),
-                    f"(theta_b / Delta_b)^2 when the linear term vanishes ({choice}, {tension})", "41")
-            if a1 == 0:
-                out.add(f"theta_b__{key}", sp.sqrt(out[f"theta_rad__{key}"]) * S("Delta_b"),
-                        f"theta_b from psi_before = psi_after ({choice}, {tension})", "41")
-            # F just after breakage: d psi_after / d Delta at the same u, v (42) = f0 Delta + f1 R theta
-            F_after = sp.expand(sp.diff(psi_after, Delta))
-            out.add(f"F_after0__{key}", sp.factor(sp.cancel(F_after.subs(theta, 0).subs(lin) / Delta)),
-                    f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43")
-            out.add(f"F_after_theta__{key}", sp.factor(sp.diff(F_after, theta) / R),
-                    f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43")
-    return out
+    res = []
+    psi_after = 0
+    for c in CONTACTS:
+        broken_tension = tension == "none" and c.name == "3-2"
+        if choice == "paper_38":
+            # (38) names the relative rotations of 4-3 and 3-1 only, and the shear
+            # displacements keep their values (no R(omega_a+omega_b) term).
+            e = contact_energy(c, q, R, "post", drop_normal=broken_tension, moment=False).subs(sym)
+            if c.name in ("4-3", "3-1"):
+                km = stiffness(c, "post")[2]
+                dw = cl.relative_rotation(*(rot[q[d][2]] for d in (c.a, c.b)))
+                e += km * R**2 * dw**2 / 2
+        else:
+            e = contact_energy(c, q, R, "post", drop_normal=broken_tension).subs(sym_rot)
+        psi_after += e
+    key = f"{choice}__{tension}"
+    psi_after = sp.expand(psi_after)
+    res.append((f"psi_after__{key}", psi_after,
+                f"free energy just after breakage ({choice}, broken tension: {tension})", "40"))
+    # psi_before = psi_after at the same u, v, Delta: a quadratic a th^2 + b th + c = 0.
+    # Take the theta-coefficients in (u, v, Delta) first, then insert u = K1e Delta, v = K2e
+    # Delta into those small expressions (expanding the substituted energy is far slower).
+    gap = sp.Poly(sp.expand(psi_after - psi_before), theta)
+    a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
+    a1 = sp.factor(sp.cancel(a1.subs(lin) / Delta))
+    a0 = sp.factor(sp.cancel(a0.subs(lin) / Delta**2))
+    res.append((f"theta_quad_a__{key}", sp.factor(a2), "theta^2 coefficient of psi_after - psi_before", "41"))
+    res.append((f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41"))
+    res.append((f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41"))
+    theta_rad = sp.factor(sp.cancel(-a0 / a2))
+    res.append((f"theta_rad__{key}", theta_rad,
+                f"(theta_b / Delta_b)^2 when the linear term vanishes ({choice}, {tension})", "41"))
+    if a1 == 0:
+        res.append((f"theta_b__{key}", sp.sqrt(theta_rad) * S("Delta_b"),
+                    f"theta_b from psi_before = psi_after ({choice}, {tension})", "41"))
+    # F just after breakage: d psi_after / d Delta at the same u, v (42) = f0 Delta + f1 R theta
+    F_after = sp.expand(sp.diff(psi_after, Delta))
+    res.append((f"F_after0__{key}", sp.factor(sp.cancel(F_after.subs(theta, 0).subs(lin) / Delta)),
+                f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43"))
+    res.append((f"F_after_theta__{key}", sp.factor(sp.diff(F_after, theta) / R),
+                f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43"))
+    return res
 
 
 def to_record(qty: Quantity) -> dict:
