@@ -120,7 +120,7 @@ def test_a_correction_rebuilds_from_its_edits(setup, judged):
         zero = getattr(REFERENCES.get((eid, name)), "zero_equation", False)
         tree = eqcheck.printed_tree(item, ctx, zero)
         edits = from_dicts(json.loads(json.dumps(entry.edits)), ctx.names)
-        rebuilt = sp.sstr(apply_edits(tree, edits))
+        rebuilt = sp.sstr(apply_edits(tree, edits), order="none")
         rhs = entry.corrected.split(" = ", 1)[1] if item.lhs is not None and not zero else entry.corrected
         assert rebuilt == rhs, (eid, name)
         for e in entry.edits:

@@ -124,6 +124,7 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert {"figures/fig5.pdf", "figures/fig5.png"} <= changed
     shown = {"notebook/notebook.ipynb", "notebook/notebook.html", "report.html", "logs/notebook.log", "logs/site.log",
              "manifest.json", "logs/manifest.log"}
+    shown |= {f"benchmarks/rules/{r}.tsv" for r in ("fig5", "notebook", "site", "manifest")}  # the jobs' timings
     assert changed <= {"figures/fig5.pdf", "figures/fig5.png", "logs/fig5.log"} | shown, changed
     again = snakemake(work, "-j2", "-n")
     assert "Nothing to be done" in again.output, again.output[-3000:]

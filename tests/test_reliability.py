@@ -93,13 +93,17 @@ def test_two_clean_builds_are_byte_identical(clean_build, second_build):
 
 # --- interrupted builds ------------------------------------------------------------------------
 
-#: where to kill: the start of a job of this rule (None: a time after the start), then a delay.
+#: where to kill: the start of a job of this rule (None: a time after the start; file:PATH: when this
+#: run writes PATH), then a delay.
 KILL_POINTS = [
     (None, 2.0),               # while the DAG is built / the first job starts
     ("derive", 2.0),           # inside the sympy derivation (the first, longest job)
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # a job with a process pool of its own
     ("notebook", 1.5),         # a job with a Jupyter kernel
+    # a job between two of its outputs: the notebook written, its HTML not yet (jobs end without
+    # tearing the interpreter down, so a kill rarely finds written outputs of an unfinished job by chance)
+    ("file:results/notebook/notebook.ipynb", 0.0),
     ("manifest", 0.0),         # the last job
 ]
 
@@ -108,6 +112,8 @@ class Run:
     """`snakemake ARGS` in its own process group, its output collected line by line."""
 
     def __init__(self, cwd: Path, *args):
+        self.cwd = cwd
+        self.t0_ns = time.time_ns()
         self.lines: list[str] = []
         self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -121,6 +127,10 @@ class Run:
             self.lines.append(line)
 
     def started(self, rule) -> bool:
+        """A job of `rule` has started (`file:PATH`: the file PATH exists in the copy)."""
+        if rule.startswith("file:"):  # written by this run
+            path = self.cwd / rule[5:]
+            return path.exists() and path.stat().st_mtime_ns >= self.t0_ns
         return any(line.strip() in (f"rule {rule}:", f"localrule {rule}:") for line in list(self.lines))
 
     def kill_at(self, rule, delay, timeout=120.0) -> bool:

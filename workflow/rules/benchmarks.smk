@@ -15,7 +15,7 @@ rule work_precision:
         "results/logs/work_precision.log",
     benchmark:
         "results/benchmarks/rules/work_precision.tsv"
-    priority: 5  # on the critical path of a cold build (derive -> work_precision -> report)
+    priority: 10  # on the critical path of a cold build (derive -> work_precision -> report)
     conda:
         "../envs/grainbreak.yaml"
     params:

@@ -36,6 +36,7 @@ rule printed_closed_form:
         "results/logs/printed_closed_form.log",
     benchmark:
         "results/benchmarks/rules/printed_closed_form.tsv"
+    priority: 8  # right after the derivation: the checks, figures and impact need it
     conda:
         "../envs/grainbreak.yaml"
     script:

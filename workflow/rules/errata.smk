@@ -1,5 +1,7 @@
 rule check_equations:
-    """Every printed equation item checked against the derivation: exact, numeric, dimensions."""
+    """Every printed equation item checked against the derivation: exact, numeric, dimensions; only
+    the items whose inputs changed are checked again (grainbreak.audit.incremental: the per-item
+    cache is in .snakemake/grainbreak/, outside results/)."""
     input:
         equations=sorted(glob.glob(f"{PAPER}/equations/eq*.yaml")),
         symbols=f"{PAPER}/symbols.yaml",

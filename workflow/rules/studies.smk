@@ -11,6 +11,7 @@ rule study_chunk:
         "results/benchmarks/rules/studies/{study}_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
+    priority: -1  # only the page shows the studies: they fill the cores at the end of a cold build
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -37,6 +38,7 @@ rule study_merge:
         "results/logs/studies/{study}_merge.log",
     benchmark:
         "results/benchmarks/rules/studies/{study}_merge.tsv"
+    priority: -1
     conda:
         "../envs/grainbreak.yaml"
     resources:

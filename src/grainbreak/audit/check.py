@@ -132,11 +132,13 @@ def _check(eq, item, ctx, base) -> Entry:
         pc2, ec2, pr2 = prepare(exp, item, ctx, eq.id, corrected)
         d2 = num_diff(pc2, ec2, ctx, search_mode)
         ex2 = exact_equal(pc2, ec2, search_mode)
+        # the corrected form in the printed order of terms and factors (order="none": the tree as
+        # printed with the edits applied, not sympy's canonical order)
         lhs = item.lhs if not zero_equation else None
-        entry.corrected = (f"{sp.sstr(lhs)} = " if lhs is not None else "") + sp.sstr(corrected) + \
+        entry.corrected = (f"{sp.sstr(lhs)} = " if lhs is not None else "") + sp.sstr(corrected, order="none") + \
             (" = 0" if zero_equation else "")
-        entry.corrected_latex = (f"{sp.latex(lhs, symbol_names=names)} = " if lhs is not None
-                                 else "") + sp.latex(corrected, symbol_names=names) + (" = 0" if zero_equation else "")
+        entry.corrected_latex = (f"{sp.latex(lhs, symbol_names=names)} = " if lhs is not None else "") + \
+            sp.latex(corrected, symbol_names=names, order="none") + (" = 0" if zero_equation else "")
         entry.evidence += (f"; smallest correction: {found.desc}; the corrected form agrees "
                            f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
                            + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))

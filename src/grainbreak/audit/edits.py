@@ -33,7 +33,8 @@ Products, sums and powers are rebuilt with evaluate=False, other functions (sin,
 `apply_edits(tree, edits)` applies a list in one pass over the original tree: every path refers
 to the tree as printed, the order of the list does not matter, and no two edits of a list act on
 the same node.  The corrected expression of an entry is `apply_edits(printed tree, edits)`, without
-any simplification; its `corrected` string is its sstr (with `lhs = ` in front).
+any simplification; its `corrected` string is `sstr(tree, order="none")` (the printed order of terms
+and factors), with `lhs = ` in front.
 """
 
 from __future__ import annotations

@@ -4,6 +4,7 @@ Einstein summation over the dummy indices, the vectors n, t of each section."""
 from __future__ import annotations
 
 import itertools
+from functools import lru_cache
 
 import sympy as sp
 
@@ -29,10 +30,12 @@ def _wallis(a, b):
     return 2 * sp.pi * f(2 * m) * f(2 * n) / (4 ** (m + n) * f(m) * f(n) * f(m + n))
 
 
+@lru_cache(maxsize=4096)
 def integrate_period(expr, x=THC):
     """int_0^2pi expr dx, exactly.  A polynomial in sin(x), cos(x) with coefficients free of x (the
     integrals of Sec. 3) is integrated term by term with Wallis' formula -- the value sympy's
-    integrate gives, without its general machinery; anything else goes to sympy's integrate."""
+    integrate gives, without its general machinery; anything else goes to sympy's integrate.  Cached:
+    the candidates of a correction search share most of their integrals."""
     expanded = sp.expand(expr)
     out = []
     for term in sp.Add.make_args(expanded):

@@ -133,7 +133,13 @@ def derive(workers: int = 1) -> Derivation:
     # --- equilibrium: d psi/du = d psi/dv = 0; F = d psi / d Delta (24)-(25) ------------
     for x in (u, v, Delta):
         out.add(f"eq33_d{x}", sp.expand(sp.diff(psi_pre, x)), f"coefficient of d{x} in dW = dpsi", "33")
-    sol = sp.solve([sp.diff(psi_pre, u), sp.diff(psi_pre, v)], [u, v], dict=True)[0]
+    # d psi/du = d psi/dv = 0 is linear in (u, v): Cramer's rule (what sympy's solve finds, without its
+    # general machinery; factor(cancel(.)) gives the canonical form either way)
+    grad = [sp.expand(sp.diff(psi_pre, x)) for x in (u, v)]
+    (a11, a12), (a21, a22) = ([e.coeff(x) for x in (u, v)] for e in grad)
+    b1, b2 = (-e.subs({u: 0, v: 0}) for e in grad)
+    det = a11 * a22 - a12 * a21
+    sol = {u: (b1 * a22 - a12 * b2) / det, v: (a11 * b2 - b1 * a21) / det}
     K1e = out.add("K1e", sp.factor(sp.cancel(sol[u] / Delta)), "u / Delta in the elastic stage", "35")
     K2e = out.add("K2e", sp.factor(sp.cancel(sol[v] / Delta)), "v / Delta in the elastic stage", "35")
     F_uv = out.add("F_uv", sp.expand(sp.diff(psi_pre, Delta)), "F as a function of u, v, Delta", "34")
