@@ -1,7 +1,7 @@
 rule derive:
     """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
-    and mpmath: the 50-digit reference).  Two threads: the energy-balance blocks of the choices and
-    the two code generators run in parallel (the first job of a cold build, alone at that time).
+    and mpmath: the 50-digit reference).  Two threads: the energy-balance blocks of the choices run in
+    parallel (the first job of a cold build, alone at that time).
     """
     input:
         code=code("derive.py"),

@@ -1,5 +1,5 @@
 """Rule derive: the sympy derivation -> artefact JSON + LaTeX + the generated numerical modules (numpy,
-and mpmath: the 50-digit reference), using the rule's threads."""
+and mpmath: the 50-digit reference); the derivation's choice blocks on the rule's threads."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -14,5 +14,5 @@ from grainbreak.symbolic import codegen, derivation
 der = derivation.derive(workers=snakemake.threads)
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
 codegen.generate_both(snakemake.output.json, snakemake.output.code, snakemake.output.mp,
-                      key=inputs_key(derivation_inputs()), workers=snakemake.threads)
+                      key=inputs_key(derivation_inputs()))
 finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

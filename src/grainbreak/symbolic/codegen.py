@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import multiprocessing
 import os
-from concurrent.futures import ProcessPoolExecutor
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
@@ -33,9 +31,10 @@ def digest(json_path) -> str:
         return hashlib.sha256(fh.read()).hexdigest()[:16]
 
 
-def generate(json_path, py_path, names=None, key=""):
-    """Write the numpy module for the artefact's quantities to py_path."""
-    exprs = load(json_path)
+def generate(json_path, py_path, names=None, key="", exprs=None, cses=None):
+    """Write the numpy module for the artefact's quantities to py_path (exprs: the artefact already
+    loaded; cses: a dict for the common-subexpression eliminations, shared with generate_mp)."""
+    exprs = exprs if exprs is not None else load(json_path)
     meta = json.load(open(json_path))["quantities"]
     sha = digest(json_path)
     printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
@@ -49,7 +48,7 @@ def generate(json_path, py_path, names=None, key=""):
         "",
     ]
     fn_lines, table = emit_functions(exprs, meta, printer, names,
-                                     lambda code, args: code + ("" if args else " + 0 * numpy.float64(0)"))
+                                     lambda code, args: code + ("" if args else " + 0 * numpy.float64(0)"), cses)
     lines += fn_lines
     groups = []
     for gname, members in GROUPS.items():
@@ -76,10 +75,10 @@ def generate(json_path, py_path, names=None, key=""):
     write_text(py_path, "\n".join(lines))
 
 
-def generate_mp(json_path, py_path, names=None, key=""):
+def generate_mp(json_path, py_path, names=None, key="", exprs=None, cses=None):
     """Write the mpmath module for the artefact's quantities to py_path: every function returns
-    mpmath.mpf at the caller's mpmath precision."""
-    exprs = load(json_path)
+    mpmath.mpf at the caller's mpmath precision (exprs, cses: as for generate)."""
+    exprs = exprs if exprs is not None else load(json_path)
     meta = json.load(open(json_path))["quantities"]
     sha = digest(json_path)
     printer = MpmathPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
@@ -95,34 +94,33 @@ def generate_mp(json_path, py_path, names=None, key=""):
         f"INPUTS_KEY = {key!r}  # grainbreak.generated key of the sources that produced it",
         "",
     ]
-    fn_lines, table = emit_functions(exprs, meta, printer, names, lambda code, args: f"mpmath.mpf({code})")
+    fn_lines, table = emit_functions(exprs, meta, printer, names, lambda code, args: f"mpmath.mpf({code})", cses)
     lines += fn_lines
     lines += ["FUNCTIONS = {", *table, "}", ""]
     os.makedirs(os.path.dirname(os.path.abspath(py_path)), exist_ok=True)
     write_text(py_path, "\n".join(lines))
 
 
-def generate_both(json_path, py_path, mp_path, key="", workers=1):
+def generate_both(json_path, py_path, mp_path, key=""):
     """The numpy and the mpmath module of one artefact (the same files as generate() and
-    generate_mp()); with workers > 1 the mpmath one in a second process, at the same time."""
-    if workers < 2:
-        generate(json_path, py_path, key=key)
-        generate_mp(json_path, mp_path, key=key)
-        return
-    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
-        mp_done = pool.submit(generate_mp, json_path, mp_path, key=key)
-        generate(json_path, py_path, key=key)
-        mp_done.result()
+    generate_mp()), the artefact read and each expression's common subexpressions found once."""
+    exprs, cses = load(json_path), {}
+    generate(json_path, py_path, key=key, exprs=exprs, cses=cses)
+    generate_mp(json_path, mp_path, key=key, exprs=exprs, cses=cses)
 
 
-def emit_functions(exprs, meta, printer, names=None, wrap=lambda code, args: code):
+def emit_functions(exprs, meta, printer, names=None, wrap=lambda code, args: code, cses=None):
     """`def NAME(args): ...` for each expression (after common-subexpression elimination), and the rows
-    of the FUNCTIONS table; `wrap(code, args)` decorates the returned expression (e.g. mpmath.mpf)."""
+    of the FUNCTIONS table; `wrap(code, args)` decorates the returned expression (e.g. mpmath.mpf);
+    cses: a dict name -> cse result, filled and reused (the same for every printer)."""
+    cses = {} if cses is None else cses
     lines, table = [], []
     for name in sorted(names or exprs):
         expr = exprs[name]
         args = sorted(str(s) for s in expr.free_symbols)
-        reps, (reduced,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations="basic")
+        if name not in cses:
+            cses[name] = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations="basic")
+        reps, (reduced,) = cses[name]
         lines.append(f"def {name}({', '.join(args)}):")
         lines.append(f'    """{meta[name]["meaning"]} (eq. {meta[name]["eq"]})."""')
         for sym, sub in reps:
