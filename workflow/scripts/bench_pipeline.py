@@ -25,6 +25,7 @@ import ast
 import csv
 import json
 import os
+import re
 import resource
 import shutil
 import statistics
@@ -94,19 +95,25 @@ def job_name(rule, wildcards):
 
 
 def dag(cwd):
-    """The jobs of a full build and their dependencies: {job: [jobs it needs]}."""
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--forceall", "--d3dag"], cwd=cwd, capture_output=True,
+    """The jobs of a full build and their dependencies: {job: [jobs it needs]}, from the jobs a dry run
+    of everything lists (rule, wildcards, input and output files)."""
+    r = subprocess.run([sys.executable, "-m", "snakemake", "--forceall", "-n"], cwd=cwd, capture_output=True,
                        text=True, check=True)
-    d = json.loads(r.stdout[r.stdout.index("{"):])
-    names = {}
-    for n in d["nodes"]:
-        lines = n["value"]["label"].split("\n")
-        wc = dict(line.split(": ", 1) for line in lines[1:] if ": " in line)
-        names[n["id"]] = job_name(n["value"]["rule"], wc)
-    needs = {name: [] for name in names.values()}
-    for e in d["edges"]:
-        needs[names[e["v"]]].append(names[e["u"]])
-    return needs
+    jobs, cur = [], None
+    for line in r.stdout.splitlines():
+        head = re.match(r"^(?:local)?rule (\w+):\s*$", line)
+        if head:
+            cur = {"rule": head.group(1), "input": [], "output": [], "wildcards": {}}
+            jobs.append(cur)
+        elif cur is not None and line.startswith("    "):
+            key, _, value = line.strip().partition(": ")
+            if key in ("input", "output"):
+                cur[key] = [f.strip() for f in value.split(",")]
+            elif key == "wildcards":
+                cur["wildcards"] = dict(w.strip().split("=", 1) for w in value.split(","))
+    made_by = {f: job_name(j["rule"], j["wildcards"]) for j in jobs for f in j["output"]}
+    return {job_name(j["rule"], j["wildcards"]): sorted({made_by[f] for f in j["input"] if f in made_by})
+            for j in jobs}
 
 
 def rule_benchmarks(results):
