@@ -50,7 +50,8 @@ def test_manifest_lists_every_file(clean_build):
     results = work / "results"
     man = json.loads((results / "manifest.json").read_text())
     files = tree_hashes(results)
-    files.pop("manifest.json")
+    for own in manifest.OWN:  # the manifest and the benchmark: file of its own job (written after it)
+        files.pop(own)
     assert set(man["artefacts"]) | set(man["not_reproducible"]) == set(files)
     assert not set(man["artefacts"]) & set(man["not_reproducible"])
     for rel, entry in man["artefacts"].items():
@@ -69,6 +70,9 @@ def test_manifest_lists_every_file(clean_build):
     # the study jobs' usage records (time, memory): one per chunk and one per merge, timings
     assert {"benchmarks/studies/alpha_beta_map/chunk_0.json", "benchmarks/studies/alpha_beta_map/chunk_1.json",
             "benchmarks/studies/alpha_beta_map/merge.json"} <= set(man["not_reproducible"])
+    # every rule has a benchmark: file
+    rules = {r for r in man["not_reproducible"] if r.startswith("benchmarks/rules/")}
+    assert {"benchmarks/rules/derive.tsv", "benchmarks/rules/check_equations.tsv", "benchmarks/rules/site.tsv"} <= rules
     # the report and the notebook show no timings (they live in their own files)
     for rel in ("errata/errata.json", "errata/errata.md", "errata/errata.html", "notebook/notebook.ipynb"):
         text = (results / rel).read_text()
@@ -98,13 +102,16 @@ def test_two_clean_builds_are_byte_identical(clean_build, second_build):
 
 #: where to kill: the start of a job of this rule (None: the first job; "@path": the moment that output
 #: exists, while its job still runs -- outputs are written atomically, so only a job that is killed after
-#: writing one of several outputs leaves one on disk), then a delay.
+#: writing one of several outputs leaves one on disk; "file:PATH": when this run writes PATH), then a delay.
 KILL_POINTS = [
     (None, 0.3),               # just after the first job started
     ("@results/derivation/derivation.json", 0.0),  # inside the derivation, its first output just written
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # a job with a process pool of its own
     ("notebook", 1.5),         # a job with a Jupyter kernel
+    # a job between two of its outputs: the notebook written, its HTML not yet (jobs end without
+    # tearing the interpreter down, so a kill rarely finds written outputs of an unfinished job by chance)
+    ("file:results/notebook/notebook.ipynb", 0.0),
     ("manifest", 0.0),         # the last job
 ]
 
@@ -113,7 +120,7 @@ class Run:
     """`snakemake ARGS` in its own process group, its output collected line by line."""
 
     def __init__(self, cwd: Path, *args):
-        self.cwd = cwd
+        self.t0_ns = time.time_ns()
         self.lines: list[str] = []
         self.cwd = cwd
         self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env_for(cwd),
@@ -128,6 +135,10 @@ class Run:
             self.lines.append(line)
 
     def started(self, rule) -> bool:
+        """A job of `rule` has started (`file:PATH`: the file PATH exists in the copy)."""
+        if rule.startswith("file:"):  # written by this run
+            path = self.cwd / rule[5:]
+            return path.exists() and path.stat().st_mtime_ns >= self.t0_ns
         return any(line.strip() in (f"rule {rule}:", f"localrule {rule}:") for line in list(self.lines))
 
     def kill_at(self, rule, delay, timeout=600.0) -> bool:
@@ -237,7 +248,7 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
 
 MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_impact", "work_precision", "study_chunk",
               "study_merge", "stress_test"}  # the stress test reads the paper's constants for its sample
-NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations", "mp_reference"}
+NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations"}
 
 
 def planned_jobs(output: str) -> set[str]:

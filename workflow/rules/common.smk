@@ -12,14 +12,15 @@ from snakemake.utils import update_config
 # installed (each script puts ../../src first on sys.path, see workflow/scripts/).
 sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
-from grainbreak.audit.claims import load_claims
-from grainbreak.config.validate import validate_config
+# Everything imported here is light (no sympy, no numpy, no pydantic unless the config changed):
+# the workflow is parsed at every `snakemake` invocation, a no-op included.
+from grainbreak.audit.claims_file import load_claims
 from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
-from grainbreak.core.imports import closure
+from grainbreak.core.imports import SRC, closure
+from grainbreak.core.memo import WORKFLOW_MEMO, Memo, digest, file_digest, tree_digest
 from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
-from grainbreak.paper.printed import USED as PRINTED_USED
-from grainbreak.paper.transcription import validate_paper
+from grainbreak.paper.files import PRINTED_USED, validate_paper
 from grainbreak.verify.lammps.settings import BASE_SETTINGS, REPEAT_SETTINGS
 
 
@@ -35,6 +36,8 @@ def refuse(exc):
 # one that is a YTE template is refused here (README, "what happens when").  The validated config
 # (grainbreak.config: types, ranges, defaults declared once, in grainbreak.config.schema) replaces
 # `config`, with every default filled in.
+MEMO = Memo(WORKFLOW_MEMO)
+SOURCE_DIGEST = tree_digest(SRC)  # every module of src/ (names and contents)
 CONFIG_FILE = "config/config.yaml"
 CLI_CONFIG_FILES = [str(f) for f in (workflow.overwrite_configfiles or [])]
 CONFIG_LABEL = " + ".join([CONFIG_FILE] + CLI_CONFIG_FILES)
@@ -48,28 +51,48 @@ try:
     if not isinstance(_raw, dict):
         raise ConfigError(f"{CONFIG_FILE}: top level must be a mapping")
     update_config(_raw, dict(config))  # --configfile / --config values win, as with `configfile:`
-    _validated = validate_config(_raw, CONFIG_LABEL)
+    # The validation is a function of the merged config and of the code: memoized under their hash
+    # (grainbreak.core.memo, in .snakemake/grainbreak/), so that a no-op run does not import the
+    # validator; any edit of the config or of src/ validates again.
+    _key = digest(SOURCE_DIGEST, json.dumps(_raw, sort_keys=True, default=repr))
+    _validated = MEMO.get("config", _key)
+    if _validated is None:
+        from grainbreak.config.validate import validate_config
+
+        _validated = json.loads(json.dumps(validate_config(_raw, CONFIG_LABEL)))
+        MEMO.put("config", _key, _validated)
     config.clear()
     config.update(_validated)
 except GrainbreakError as exc:
     refuse(exc)
 
 PAPER = "paper"
-# The transcription: every file parses (restricted parser, no eval), before any job.  Checked by the
-# main Snakemake process only: a cluster job's own Snakemake (SLURM profile: two per job) re-reads the
-# workflow of a run that has passed this check, and skipping it there saves ~1 s per job and level.
+# The transcription: every file's shape and every formula's grammar (grainbreak.paper.files, no sympy:
+# the full parse runs in the jobs), before any job; memoized under the hash of paper/ and of src/ (a
+# file that passed once passes again).  Checked by the main Snakemake process only: a cluster job's own
+# Snakemake (SLURM profile: two per job) re-reads the workflow of a run that has passed this check.
 if workflow.is_main_process:
     try:
-        validate_paper(PAPER)
-        load_claims(PAPER)
+        _key = digest(SOURCE_DIGEST, tree_digest(PAPER, suffix=".yaml"))
+        if MEMO.get("paper", _key) is None:
+            validate_paper(PAPER)
+            load_claims(PAPER)
+            MEMO.put("paper", _key, True)
     except GrainbreakError as exc:
         refuse(exc)
 
 
 def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
-    directly or not (grainbreak.core.imports: read from the imports, never typed by hand)."""
-    return closure([os.path.join(workflow.basedir, "workflow", "scripts", script)])
+    directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
+    Memoized under the hash of src/ and of the script (reading the imports parses every module)."""
+    path = os.path.join(workflow.basedir, "workflow", "scripts", script)
+    key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
+    files = MEMO.get("code", key)
+    if files is None:
+        files = closure([path])
+        MEMO.put("code", key, files)
+    return files
 
 
 def job_config(*paths, sets=()):

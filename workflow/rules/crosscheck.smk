@@ -12,6 +12,8 @@ rule dem_run:
         timing="results/dem/timing/{pset}.json",
     log:
         "results/logs/dem_run_{pset}.log",
+    benchmark:
+        "results/benchmarks/rules/dem_run_{pset}.tsv"
     wildcard_constraints:
         pset=PAPER_SETS_RE,
     conda:
@@ -36,6 +38,8 @@ rule crosscheck_repeats:
         "results/crosscheck/repeats/{pset}.json",
     log:
         "results/logs/crosscheck_repeats_{pset}.log",
+    benchmark:
+        "results/benchmarks/rules/crosscheck_repeats_{pset}.tsv"
     wildcard_constraints:
         pset=PAPER_SETS_RE,
     conda:
@@ -63,6 +67,8 @@ rule crosscheck_lammps:
         timing="results/crosscheck/lammps_timing.json",
     log:
         "results/logs/crosscheck_lammps.log",
+    benchmark:
+        "results/benchmarks/rules/crosscheck_lammps.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -79,6 +85,8 @@ rule crosscheck_figure:
         png="results/crosscheck/lammps.png",
     log:
         "results/logs/crosscheck_figure.log",
+    benchmark:
+        "results/benchmarks/rules/crosscheck_figure.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

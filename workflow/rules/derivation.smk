@@ -1,15 +1,23 @@
 rule derive:
-    """Symbolic derivation from geometry and contact laws; numerical code generated from it."""
+    """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
+    and mpmath: the 50-digit reference).  Two threads: the energy-balance blocks of the choices run in
+    parallel (the first job of a cold build, alone at that time).
+    """
     input:
         code=code("derive.py"),
     output:
         json="results/derivation/derivation.json",
         tex="results/derivation/derivation.tex",
         code="results/derivation/closed_form.py",
+        mp="results/derivation/closed_form_mp.py",
     log:
         "results/logs/derive.log",
+    benchmark:
+        "results/benchmarks/rules/derive.tsv"
+    priority: 20  # everything but the printed closed form waits for it
     conda:
         "../envs/grainbreak.yaml"
+    threads: 2
     script:
         "../scripts/derive.py"
 
@@ -26,6 +34,9 @@ rule printed_closed_form:
         code="results/paper/printed_closed_form.py",
     log:
         "results/logs/printed_closed_form.log",
+    benchmark:
+        "results/benchmarks/rules/printed_closed_form.tsv"
+    priority: 8  # right after the derivation: the checks, figures and impact need it
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -1,5 +1,7 @@
 rule check_equations:
-    """Every printed equation item checked against the derivation: exact, numeric, dimensions."""
+    """Every printed equation item checked against the derivation: exact, numeric, dimensions; only
+    the items whose inputs changed are checked again (grainbreak.audit.incremental: the per-item
+    cache is in .snakemake/grainbreak/, outside results/)."""
     input:
         equations=sorted(glob.glob(f"{PAPER}/equations/eq*.yaml")),
         symbols=f"{PAPER}/symbols.yaml",
@@ -9,6 +11,8 @@ rule check_equations:
         "results/errata/checks.json",
     log:
         "results/logs/check_equations.log",
+    benchmark:
+        "results/benchmarks/rules/check_equations.tsv"
     priority: 10  # on the critical path of a cold build: start it as soon as the derivation is there
     conda:
         "../envs/grainbreak.yaml"
@@ -27,6 +31,8 @@ rule check_claims:
         "results/errata/claims.json",
     log:
         "results/logs/check_claims.log",
+    benchmark:
+        "results/benchmarks/rules/check_claims.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -48,6 +54,8 @@ rule errata_impact:
         "results/errata/impact.json",
     log:
         "results/logs/errata_impact.log",
+    benchmark:
+        "results/benchmarks/rules/errata_impact.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -79,6 +87,8 @@ rule errata_report:
         ),
     log:
         "results/logs/errata_report.log",
+    benchmark:
+        "results/benchmarks/rules/errata_report.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

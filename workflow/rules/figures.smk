@@ -8,6 +8,8 @@ rule fig5_data:
         "results/data/fig5.json",
     log:
         "results/logs/fig5_data.log",
+    benchmark:
+        "results/benchmarks/rules/fig5_data.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -34,6 +36,8 @@ rule fig5:
         ),
     log:
         "results/logs/fig5.log",
+    benchmark:
+        "results/benchmarks/rules/fig5.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -51,6 +55,8 @@ rule sec3_data:
         "results/data/{fig}.json",
     log:
         "results/logs/sec3_data_{fig}.log",
+    benchmark:
+        "results/benchmarks/rules/sec3_data_{fig}.tsv"
     wildcard_constraints:
         fig="fig6|fig7",
     conda:
@@ -80,6 +86,8 @@ rule fig6:
         ),
     log:
         "results/logs/fig6.log",
+    benchmark:
+        "results/benchmarks/rules/fig6.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -98,6 +106,8 @@ rule fig7:
         ),
     log:
         "results/logs/fig7.log",
+    benchmark:
+        "results/benchmarks/rules/fig7.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -23,6 +23,8 @@ rule captions:
         study_texts="results/captions/studies.json",
     log:
         "results/logs/captions.log",
+    benchmark:
+        "results/benchmarks/rules/captions.tsv"
     conda:
         "../envs/grainbreak.yaml"
     script:

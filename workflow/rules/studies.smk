@@ -10,8 +10,11 @@ rule study_chunk:
         usage="results/benchmarks/studies/{study}/chunk_{chunk}.json",
     log:
         "results/logs/studies/{study}_{chunk}.log",
+    benchmark:
+        "results/benchmarks/rules/studies/{study}_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
+    priority: -1  # only the page shows the studies: they fill the cores at the end of a cold build
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -43,6 +46,9 @@ rule study_merge:
         usage="results/benchmarks/studies/{study}/merge.json",
     log:
         "results/logs/studies/{study}_merge.log",
+    benchmark:
+        "results/benchmarks/rules/studies/{study}_merge.tsv"
+    priority: -1
     conda:
         "../envs/grainbreak.yaml"
     resources:

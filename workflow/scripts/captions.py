@@ -4,7 +4,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -39,3 +39,4 @@ for path in inp.study_summaries:
     studies[summary["study"]] = C.render(template("study"), C.study_context(summary))
 write_text(out.studies, C.per_study(studies))
 write_json(out.study_texts, studies)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -20,3 +20,4 @@ def by_set(paths):
 
 write_json(snakemake.output.json, merge(by_set(snakemake.input.bases), by_set(snakemake.input.repeats)))
 write_json(snakemake.output.timing, merge_timing(by_set(snakemake.input.timings)))
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -5,7 +5,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -50,3 +50,4 @@ body = offline.notebook_html(nb, name="grainbreak notebook", embed_images=True, 
                              exclude_output_prompt=True)
 with open(snakemake.output.html, "w") as fh:
     fh.write(body)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

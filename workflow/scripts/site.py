@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 start(snakemake)  # the rule's log
 
@@ -20,3 +20,4 @@ page = site_html("results", snakemake.input.figures, studies, notebook=snakemake
                  errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision,
                  captions=captions, study_captions=json.load(open(snakemake.input.study_captions)))
 write_text(snakemake.output[0], page)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

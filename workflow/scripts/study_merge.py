@@ -5,7 +5,7 @@ import time
 T0 = time.perf_counter()  # for the job's usage record (output usage, at the end)
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start, usage
+from grainbreak.core.jobs import finish, start, usage
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -35,3 +35,4 @@ write_json(snakemake.output.summary, studies.summarize(name, study, rows), defau
 plot_study(name, study, rows, curves, snakemake.output.pdf, snakemake.output.png)
 # this job's time and peak memory (results/benchmarks/studies/: a timing file, not reproducible)
 write_json(snakemake.output.usage, usage(T0, points=len(rows)))
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

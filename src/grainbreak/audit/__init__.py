@@ -8,10 +8,12 @@ from ..core.lazy import exports
 __all__, __getattr__, __dir__ = exports(__name__, {
     "entry": ["STATUSES", "ERRATA", "Entry"],
     "check": ["run", "check_item"],
+    "incremental": ["audit"],
     "conventions": ["extra_entries"],
     "mechanics": ["mechanics_entries"],
     "parameters": ["parameter_entries"],
     "sec3": ["sec3_entries"],
     "impact": ["impacts", "validity_at_paper_sets"],
-    "claims": ["load_claims", "evaluate_claims"],
+    "claims": ["evaluate_claims"],
+    "claims_file": ["load_claims"],
 })

@@ -1,6 +1,7 @@
 """What every job script of the workflow does first: send its warnings to the rule's log, read the
 part of the configuration the rule passed it, and -- when GRAINBREAK_TRACE names a directory (the
-staleness tests) -- record what it read and which grainbreak modules it ran.
+staleness tests, workflow/scripts/bench_pipeline.py) -- record what it read, which grainbreak modules
+it ran and the CPU time it used (user + system, its own and its children's, from os.times).
 
 A job that stops on a grainbreak error (grainbreak.core.errors: LAMMPS that cannot be loaded, a
 solver that does not converge, ...) fails with its one line, `grainbreak: <kind>: <message>`, on the
@@ -15,6 +16,7 @@ an edit of any of them re-runs the job, and an edit of anything else does not.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import json
 import os
 import resource
@@ -24,7 +26,7 @@ import time
 
 from .errors import GrainbreakError, report_line
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "usage", "Recording", "one_line_errors"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
@@ -101,9 +103,12 @@ def start(snakemake) -> dict:
         def dump():
             mods = sorted(m for m in sys.modules if m == "grainbreak" or m.startswith("grainbreak."))
             os.makedirs(trace, exist_ok=True)
+            t = os.times()
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
-                           "config_reads": sorted(reads)}, fh, indent=1, sort_keys=True)
+                           "config_reads": sorted(reads),
+                           "cpu_s": round(t.user + t.system + t.children_user + t.children_system, 3)},
+                          fh, indent=1, sort_keys=True)
 
         atexit.register(dump)
     return cfg
@@ -115,3 +120,16 @@ def usage(t0, **extra) -> dict:
     ru = resource.getrusage(resource.RUSAGE_SELF)
     return {**extra, "wall_s": round(time.perf_counter() - t0, 3), "cpu_s": round(ru.ru_utime + ru.ru_stime, 3),
             "max_rss_mb": round(ru.ru_maxrss / 1024, 1), "host": socket.gethostname()}
+
+
+def finish():
+    """The last line of every job script: run the exit handlers (the trace record, logging, process
+    pools), flush stdout and the log, and end the process without tearing the interpreter down --
+    freeing every module's objects costs up to half a second of CPU in a job that has loaded sympy or
+    matplotlib, and the job has nothing left to do.  Reached only when the script got there: an
+    exception or sys.exit before it ends the process as usual (with its exit code)."""
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr, sys.__stdout__, sys.__stderr__):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    os._exit(0)
