@@ -57,6 +57,11 @@ solver:
   rotations: free # boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)
   steps: 200
   dmax_over_delta_b: 1.6 # final push as a multiple of the closed-form breakage displacement
+  # How the force the bonds carried is released at breakage (the paper does not say; where a friction
+  # or rolling cap is active, the laws are path-dependent): "instantaneous" = one implicit step of the
+  # return mapping; "gradual" = the out-of-balance force released in release_substeps steps.
+  breakage_release: instantaneous
+  release_substeps: 100
 
 # Sec. 3 homogenization: what the paper leaves open in (44)-(56) (grainbreak.homogenization).
 sec3:

@@ -51,7 +51,7 @@ rule errata_impact:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        config=job_config(*MODEL, *FIGURES, "sec3", sets=figure_sets(config)),
+        config=job_config(*MODEL, *FIGURES, "sec3", "solver", sets=figure_sets(config)),
     script:
         "../scripts/errata_impact.py"
 

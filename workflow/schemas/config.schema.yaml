@@ -463,6 +463,21 @@ $defs:
         maximum: 10
         title: Dmax Over Delta B
         type: number
+      breakage_release:
+        default: instantaneous
+        description: 'how the bonds'' force is released at breakage: one implicit step of the return mapping, or
+          in release_substeps steps (grainbreak.solve.release)'
+        enum:
+        - instantaneous
+        - gradual
+        title: Breakage Release
+      release_substeps:
+        default: 100
+        description: steps of the gradual release
+        maximum: 100000
+        minimum: 1
+        title: Release Substeps
+        type: integer
     title: Solver
     type: object
   Study:

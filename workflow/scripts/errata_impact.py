@@ -13,6 +13,7 @@ import os
 from grainbreak.audit.entry import Entry
 from grainbreak.audit.impact import impacts
 from grainbreak.audit.parameters import parameter_entries
+from grainbreak.audit.release import release_entry
 from grainbreak.audit.sec3 import sec3_entries
 from grainbreak.core.jsonio import write_json
 from grainbreak.generated.loader import load_module
@@ -28,9 +29,10 @@ derived_mod, printed_mod = load_module(snakemake.input.derived), load_module(sna
 choices = resolve_choices(cfg)
 summary = impacts(entries + extra, derived_mod, printed_mod, cfg, choices, printed_params, load_symbols(paper_dir))
 sec3 = sec3_entries(derived_mod, cfg, choices)
+release = [release_entry(derived_mod, cfg)]
 write_json(snakemake.output[0], {
     "impact": {f"{e.id}/{e.item}": e.impact for e in entries if e.impact},
     "changes_figure": {f"{e.id}/{e.item}": e.changes_figure for e in entries if e.changes_figure},
-    "extra_entries": [e.to_dict() for e in extra + sec3],
+    "extra_entries": [e.to_dict() for e in extra + sec3 + release],
     "summary": summary,
 })

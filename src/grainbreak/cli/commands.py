@@ -93,7 +93,7 @@ def _check_solver_args(args):
         raise InputError(f"--dmax {args.dmax}: must be a finite length > 0 (m)")
 
 
-def _incremental(p, choices, args):
+def _incremental(p, choices, args, cfg):
     from ..generated.cache import derived_module
     from ..solve.closedform import breakage
     from ..solve.incremental import solve
@@ -103,8 +103,13 @@ def _incremental(p, choices, args):
     if dmax is None:  # past the closed-form breakage point, so that the drop is on the curve
         ref = breakage(derived_module(), p, choices)
         dmax = 1.5 * (ref.Delta_b or 1e-5)
+    if args.release_substeps is not None and args.release_substeps < 1:
+        raise InputError(f"--release-substeps {args.release_substeps}: must be a whole number >= 1")
+    sol = cfg["solver"]
     return solve(p, dmax=dmax, steps=args.steps, rotations=args.rotations,
-                 broken_tension=choices["broken_contact_tension"])
+                 broken_tension=choices["broken_contact_tension"],
+                 breakage_release=args.release or sol["breakage_release"],
+                 release_substeps=args.release_substeps or sol["release_substeps"])
 
 
 def cmd_breakage(args):
@@ -115,7 +120,7 @@ def cmd_breakage(args):
     if args.solver == "incremental":
         if args.equations != "derived":
             raise InputError("--equations printed goes with --solver closed (the printed closed forms)")
-        return _print_incremental_breakage(_incremental(p, choices, args), p, choices, args)
+        return _print_incremental_breakage(_incremental(p, choices, args, cfg), p, choices, args)
     mod = derived_module() if args.equations == "derived" else printed_module()
     res = breakage(mod, p, choices, args.equations)
     out = {
@@ -175,6 +180,7 @@ def _print_incremental_breakage(curve, p, choices, args):
         "theta_status": "the mechanical route re-equilibrates the assembly; no energy-balance rotation",
         "status": "ok" if b else "no breakage up to --dmax",
         "after_breakage": {k: b[k] for k in ("sliding_after", "rolling_after", "open_after") if k in b} if b else {},
+        "breakage_release": b["release"] if b else None,
         "max_residual": float(curve.residual.max()), "max_energy_imbalance": float(abs(curve.imbalance).max()),
         "units": {"Delta_b": "m", "F_b": "N", "F_after": "N", "k_pre": "N/m"},
         "sign_convention": "Delta_b, F_b, F_after are magnitudes of the downward push and compressive force",
@@ -183,12 +189,12 @@ def _print_incremental_breakage(curve, p, choices, args):
         json.dump(out, sys.stdout, indent=1, sort_keys=True)
         sys.stdout.write("\n")
         return 0
-    for k in ("solver", "rotations", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b", "F_after",
-              "max_residual"):
+    for k in ("solver", "rotations", "breakage_release", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b",
+              "F_after", "max_residual"):
         unit = out["units"].get(k, "")
-        print(f"{k:<14} {_fmt(out[k], unit)}")
+        print(f"{k:<16} {_fmt(out[k], unit)}")
     for k, v in out["after_breakage"].items():
-        print(f"{k:<14} {', '.join(v) if v else 'none'}")
+        print(f"{k:<16} {', '.join(v) if v else 'none'}")
     return 0
 
 
@@ -204,7 +210,7 @@ def cmd_curve(args):
         rows = [{"Delta": d, "F": f} for d, f in pts]
         meta = {"solver": "closed", "note": "piecewise linear: event points (origin, breakage, drop)"}
     else:
-        curve = _incremental(p, choices, args)
+        curve = _incremental(p, choices, args, cfg)
         rows = []
         for i in range(len(curve.F)):
             row = {"Delta": float(curve.Delta_push[i]) + 0.0, "F": float(curve.F[i]) + 0.0}
@@ -317,6 +323,9 @@ def _common(sp):
                     help="incremental solver: discs free to rotate (Sec. 2.1) or locked (the paper's kinematics)")
     sp.add_argument("--steps", type=int, default=200, help="incremental solver: load steps")
     sp.add_argument("--dmax", type=float, default=None, help="incremental solver: final push (m)")
+    sp.add_argument("--release", choices=("instantaneous", "gradual"), default=None,
+                    help="incremental solver: how the bonds' force is released at breakage (default: config solver)")
+    sp.add_argument("--release-substeps", type=int, default=None, help="incremental solver: steps of --release gradual")
     sp.add_argument("--json", action="store_true", help="machine-readable output (SI units)")
 
 

@@ -22,7 +22,7 @@ from pydantic_core import PydanticCustomError
 
 from ..core.errors import ConfigError
 from ..core.paths import SCHEMA_FILE
-from ..model.choices import (BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
+from ..model.choices import (BREAKAGE_RELEASE, BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
                              STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
 from ..model.parameters import SHORTCUTS, SPEC, check_value
 
@@ -205,6 +205,10 @@ class Solver(Section):
     rotations: Choice(ROTATIONS, "boundary condition 3 of Sec. 2.1 (free) or the paper's omega = 0 (locked)") = "free"
     steps: Num("load steps", 1, 100000, integer=True) = 200
     dmax_over_delta_b: Num("final push / the closed-form breakage displacement", 1, 10, lo_open=True) = 1.6
+    breakage_release: Choice(BREAKAGE_RELEASE, "how the bonds' force is released at breakage: one implicit step "
+                             "of the return mapping, or in release_substeps steps (grainbreak.solve.release)"
+                             ) = "instantaneous"
+    release_substeps: Num("steps of the gradual release", 1, 100000, integer=True) = 100
 
 
 class Sec3(Section):

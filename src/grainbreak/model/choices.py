@@ -7,7 +7,7 @@ code that implements a choice branches on these names.
 
 from __future__ import annotations
 
-__all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY",
+__all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY", "BREAKAGE_RELEASE",
            "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "ROUTES", "PLOTS"]
 
 #: which rotational energy enters psi_after of (40)
@@ -22,6 +22,9 @@ ROTATIONS = ("free", "locked")
 #: where a broken contact's tangential and rolling springs start: the reference configuration, or
 #: unstretched at breakage (as a DEM code creates a fresh contact)
 BROKEN_HISTORY = ("reference", "breakage")
+#: how the force the bonds carried is released at breakage: one implicit step, or in substeps
+#: (grainbreak.solve.release)
+BREAKAGE_RELEASE = ("instantaneous", "gradual")
 
 # Sec. 3 (config `sec3`)
 CELL_AREA = ("hexagonal",)  # or an area in m^2

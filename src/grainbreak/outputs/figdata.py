@@ -70,7 +70,8 @@ def sec3_data(cfg, fig, derived_mod, printed_mod):
                                         "validity": res.validity}
         ref = entry["closed_derived"]["breakage"]["Delta_b"] or 1e-5
         curve = solve(p, dmax=sol["dmax_over_delta_b"] * ref, steps=sol["steps"], rotations=sol["rotations"],
-                      broken_tension=choices["broken_contact_tension"])
+                      broken_tension=choices["broken_contact_tension"], breakage_release=sol["breakage_release"],
+                      release_substeps=sol["release_substeps"])
         pts = _slim(along_curve(curve, sec3))
         entry["solver"] = {"breakage": curve.breakage and {k: curve.breakage[k] for k in
                                                            ("criterion", "Delta_b", "F_b", "F_after")},

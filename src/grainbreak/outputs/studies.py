@@ -63,12 +63,13 @@ def evaluate_point(cfg, study, point, derived_mod):
             curve = {"eps2": [q["eps2"] for q in path], "sigma_d": [q["sigma_d"] for q in path]}
     else:
         dmax = study["dmax_over_delta_b"] * (cf.Delta_b or 1e-5)
-        rot = cfg["solver"]["rotations"]
+        sol = cfg["solver"]
+        how = {"rotations": sol["rotations"], "broken_tension": choices["broken_contact_tension"],
+               "breakage_release": sol["breakage_release"], "release_substeps": sol["release_substeps"]}
         if study["route"] == "events":
-            path = solve_events(p, dmax=dmax, rotations=rot, broken_tension=choices["broken_contact_tension"])
+            path = solve_events(p, dmax=dmax, **how)
         else:
-            path = solve(p, dmax=dmax, steps=study["steps"], rotations=rot,
-                         broken_tension=choices["broken_contact_tension"])
+            path = solve(p, dmax=dmax, steps=study["steps"], **how)
         b = path.breakage or {}
         res = {"Delta_b": b.get("Delta_b"), "F_b": b.get("F_b"), "F_after": b.get("F_after"),
                "criterion": b.get("criterion"), "theta_b": None}

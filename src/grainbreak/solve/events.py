@@ -26,6 +26,11 @@ each iterate); if it does not settle (or its tangent is singular, e.g. both cont
 with rotations free), `grainbreak.solve.newton.equilibrate_robust` is used instead -- the incremental
 solver's own Newton, so the state after breakage is the solver's.
 
+With `breakage_release` = "gradual" the release is the incremental solver's (grainbreak.solve.release,
+`release_substeps` implicit steps of the same Newton), so both routes give the same state after
+breakage under either choice.  `broken_history` as the solver's: "reference" (s^p = w^p = 0 at
+breakage) or "breakage" (the broken bonds' tangential and rolling springs start unstretched there).
+
 Reporting as the solver: Delta_push = -Delta >= 0, F = compressive force on disc 4 >= 0.
 """
 
@@ -39,9 +44,12 @@ import numpy as np
 from ..core.errors import SolverError
 from ..model.geometry import BONDS, CONTACT_NAMES
 from .event_model import KIND, NC, EventModel
+from ..core.errors import ConfigError
+from ..model.choices import BROKEN_HISTORY
 from .incremental import check_inputs
 from .kinematics import Q_NAMES
 from .newton import COND_MAX, equilibrate_robust
+from .release import check_release, release
 from .results import EventPath, State
 
 __all__ = ["solve_events", "EventPath"]
@@ -189,12 +197,17 @@ class _Path:
         return None
 
 
-def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tension: str = "spring") -> EventPath:
+def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tension: str = "spring",
+                 broken_history: str = "reference", breakage_release: str = "instantaneous",
+                 release_substeps: int = 100) -> EventPath:
     """Follow the path Delta = 0 -> -dmax event by event; see the module docstring.
 
     Raises ConfigError (naming the key) on bad input, SolverError if the path cannot be
     continued (no consistent set of contact modes, or a mechanism)."""
     p, dmax, _ = check_inputs(p, dmax, 1, rotations, broken_tension)
+    if broken_history not in BROKEN_HISTORY:
+        raise ConfigError(f"broken_history = {broken_history!r}: must be one of {', '.join(BROKEN_HISTORY)}")
+    release_how = check_release(breakage_release, release_substeps)
     model = EventModel(p, rotations, broken_tension)
     path = _Path(model)
     nq = model.nq
@@ -245,8 +258,13 @@ def solve_events(p: dict, *, dmax: float, rotations: str = "free", broken_tensio
             broken = True
             sp0, wp0 = sp.copy(), wp.copy()
             for i in BONDS:
-                sp0[i] = wp0[i] = 0.0
-            pt_a, modes = _reequilibrate(model, path, Delta, q, sp0, wp0, pt)
+                fresh = broken_history == "breakage"
+                sp0[i] = g[i, 1] if fresh else 0.0
+                wp0[i] = g[i, 2] if fresh else 0.0
+            if release_how[0] == "gradual":
+                pt_a, modes = _released(model, Delta, q, sp0, wp0, pt, release_how)
+            else:
+                pt_a, modes = _reequilibrate(model, path, Delta, q, sp0, wp0, pt)
             pts.append(pt_a)
             events.append({"Delta_push": -Delta, "kind": "re-equilibrated", "contact": None})
             breakage = {"Delta_b": -Delta, "F_b": F_b, "F_after": _F(model, pt_a.f), "criterion": crit,
@@ -299,6 +317,15 @@ def _reequilibrate(model, path, Delta, q, sp0, wp0, pt_b):
     base = State(Delta, q.copy(), pt_b.g, pt_b.f, sp0, wp0, True, z, z, z, z)
     st = equilibrate_robust(asm, base, Delta, q.copy(), True)
     modes = model.trial_modes(st.g, sp0, wp0, True)
+    return _Pt(Delta, st.q.copy(), st.g, st.f, st.sp.copy(), st.wp.copy()), modes
+
+
+def _released(model, Delta, q, sp0, wp0, pt_b, how):
+    """State after breakage by the incremental solver's gradual release (grainbreak.solve.release)."""
+    z = np.zeros(NC, bool)
+    base = State(Delta, q.copy(), pt_b.g, pt_b.f, sp0, wp0, True, z, z, z, z)
+    st, _ = release(model.asm, base, Delta, q.copy(), *how)
+    modes = model.trial_modes(st.g, st.sp, st.wp, True)
     return _Pt(Delta, st.q.copy(), st.g, st.f, st.sp.copy(), st.wp.copy()), modes
 
 

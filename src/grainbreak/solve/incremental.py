@@ -19,6 +19,11 @@ re-equilibrated:
     a DEM code does when a bond is deleted and a fresh contact is created (grainbreak.verify.lammps).
     The normal spring is measured from the reference configuration in both (the discs touch there), and the reset releases the bonds' shear and rolling energy into E_rel, not into D.
 
+Release (`breakage_release`, grainbreak.solve.release): "instantaneous" (default) re-equilibrates in
+one implicit step of the return mapping; "gradual" releases the out-of-balance force in
+`release_substeps` steps.  They differ only where a friction or rolling cap is active during the
+release (the laws are path-dependent there).
+
 `broken_tension`: "spring" = (14) as printed, a broken contact carries tension k2n (du)^n (and, having
 no compression, no shear and no moment under the caps); "none" = a broken contact in tension
 ((du)^n > 0) carries nothing.  The option concerns the broken bonds only: the contacts with disc 1
@@ -56,6 +61,7 @@ from ..model.parameters import MODEL_PARAMETERS, check_value
 from .assembly import NC, Assembly
 from .kinematics import Q_NAMES
 from .newton import equilibrate_robust, locate
+from .release import check_release, release, violations
 from .results import Curve, State, jsonable, zero_state
 
 __all__ = ["solve", "check_inputs", "Curve", "SolverError", "PARAMETERS", "Q_NAMES", "jsonable"]
@@ -91,7 +97,8 @@ def check_inputs(p, dmax, steps, rotations, broken_tension):
 
 
 def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
-          broken_tension: str = "spring", broken_history: str = "reference") -> Curve:
+          broken_tension: str = "spring", broken_history: str = "reference",
+          breakage_release: str = "instantaneous", release_substeps: int = 100) -> Curve:
     """Push disc 4 down from Delta = 0 to -dmax in `steps` equal steps; see the module docstring.
 
     p: the 14 model parameters (model.parameters.resolve).  Raises ConfigError (naming the key) on bad
@@ -99,6 +106,7 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
     p, dmax, steps = check_inputs(p, dmax, steps, rotations, broken_tension)
     if broken_history not in BROKEN_HISTORY:
         raise ConfigError(f"broken_history = {broken_history!r}: must be one of {', '.join(BROKEN_HISTORY)}")
+    check_release(breakage_release, release_substeps)
     asm = Assembly(p, rotations, broken_tension)
     st0 = zero_state(asm.nq)
     points = [st0]
@@ -126,7 +134,7 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
                 fresh = broken_history == "breakage"
                 base.sp[i] = stb.g[i, 1] if fresh else 0.0
                 base.wp[i] = stb.g[i, 2] if fresh else 0.0
-            sta = equilibrate_robust(asm, base, stb.Delta, stb.q, True)
+            sta, d_drop = release(asm, base, stb.Delta, stb.q, breakage_release, release_substeps)
             points += [stb, sta]
             kinds += ["before", "after"]
             breakage = {"Delta_b": -stb.Delta, "F_b": stb.F, "F_after": sta.F,
@@ -136,7 +144,9 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
                         "sliding_after": [CONTACT_NAMES[i] for i in range(NC) if sta.sliding[i]],
                         "rolling_after": [CONTACT_NAMES[i] for i in range(NC) if sta.rolling[i]],
                         "open_after": [CONTACT_NAMES[i] for i in range(NC) if sta.open[i]],
-                        "_reset": (base.sp.copy(), base.wp.copy())}
+                        "release": breakage_release, "_D_drop": d_drop,
+                        # the end state against every law and cap (one step: also the flow rule of the step)
+                        "law_check": violations(asm, base, sta, one_step=breakage_release == "instantaneous")}
             q_prev = None
             st0 = sta
             if D1 == stb.Delta:
@@ -160,8 +170,7 @@ def _curve(asm, points, kinds, breakage, broken_history):
         s0, s1 = points[i - 1], points[i]
         if kinds[i] == "after":  # the drop at fixed Delta_b: no external work
             W[i] = W[i - 1]
-            sp0, wp0 = breakage.pop("_reset")  # history after the switch of laws (not slip)
-            d_drop = float(np.sum(s1.f[:, 1] * (s1.sp - sp0) + s1.f[:, 2] * (s1.wp - wp0)))
+            d_drop = breakage.pop("_D_drop")  # friction work of the release (grainbreak.solve.release)
             Dfr[i] = Dfr[i - 1] + d_drop
             Erel[i] = Erel[i - 1] + (E[i - 1] - E[i] - d_drop)
             breakage.update(E_before=float(E[i - 1]), E_after=float(E[i]), D_drop=d_drop,
