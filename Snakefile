@@ -10,6 +10,8 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/errata.smk"
 include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/studies.smk"
+include: "workflow/rules/robustness.smk"
+include: "workflow/rules/fits.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
 include: "workflow/rules/crosscheck.smk"
@@ -27,5 +29,7 @@ rule all:
         rules.fig_work_precision.output,
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
+        rules.robustness_merge.output,
+        expand("results/fits/{fit}/fit.json", fit=FITS),
         rules.site.output,
         "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

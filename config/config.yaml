@@ -95,6 +95,41 @@ benchmarks:
   seed: 0
   throughput_n: 1000000
 
+# Robustness (results/robustness/): every verdict of the errata report (claims C1-C11, the validity
+# findings at the paper's sets, the Fig. 5 numbers) evaluated over the box of what the paper leaves
+# open -- a space-filling sample (scrambled Sobol, seeded) plus a one-at-a-time scan around our
+# choices.  A list is sampled as discrete levels, {log: [a, b]} / {lin: [a, b]} continuously; an
+# unknown left out of the box stays at our choice.  About 0.2 s per point on this machine.
+robustness:
+  n: 2048
+  design: sobol
+  seed: 0
+  chunks: 4 # jobs (cluster: raise it)
+  box:
+    kL_over_k2s: {log: [1.0e-3, 1.0e+3]} # kL = 0 is outside: Sec. 3's (50) needs kL > 0
+    muL_sigmaL: {log: [1.0, 1.0e+4]}
+    mu_m: [0.02, 0.55]
+    theta_b_energy: [paper_38, all_contacts]
+    broken_contact_tension: [spring, none]
+    contacts_per_particle: [3, 4, 6]
+    cell_area: [hexagonal, 4.0] # V of (56) as a multiple of R^2: 2 sqrt(3) (hexagonal) or 4 (square)
+    stiffness_in_56: [current, k2]
+    tangential_from: ["4-3", "1-3", mean]
+    eps1_sign: [literal, expansion_positive]
+
+# Curve fits (results/fits/<name>/): `grainbreak fit` inside the pipeline.  lammps_fig5: the curve of
+# the LAMMPS model at the Fig. 5 set (data/curves/, made by tools/lammps_curve.py), fitted with the
+# conventions LAMMPS fixes; k2s and alpha free (with beta too the curve determines only two of the three
+# well: see the identifiability output of `grainbreak fit`).
+fits:
+  lammps_fig5:
+    curve: data/curves/lammps_fig5.csv
+    parameter_set: fig5
+    free: [k2s, alpha]
+    rotations: free
+    broken_history: breakage
+    broken_contact_tension: none
+
 # Parameter studies (results/studies/<name>/): see README "Adding a study". Each varies one or two
 # parameters (a list, or {lin: [a, b, n]} / {log: [a, b, n]}) around a parameter set.
 studies:

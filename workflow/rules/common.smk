@@ -93,6 +93,15 @@ def eq_file(eid):
 
 
 STUDIES = sorted(config["studies"])
+FITS = sorted(config["fits"])
+for _name in FITS:  # a fit's curve file: checked here (relative to the repository), before any job
+    if not os.path.isfile(config["fits"][_name]["curve"]):
+        refuse(
+            ConfigError(
+                f"{CONFIG_LABEL}: fits.{_name}.curve = {config['fits'][_name]['curve']!r}: no such file "
+                "(relative to the repository)"
+            )
+        )
 
 
 def study_chunks(wildcards):
@@ -110,3 +119,18 @@ def study_config(wildcards):
     st = config["studies"][wildcards.study]
     extra = (("solver",) if st["route"] != "closed" else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
     return job_config(*MODEL, f"studies.{wildcards.study}", *extra, sets=[st["base"]])
+
+
+def robustness_chunks(wildcards):
+    """The chunk files of the robustness study (config robustness.chunks); none for one chunk, which the
+    merge job evaluates itself."""
+    n = config["robustness"]["chunks"]
+    if n == 1:
+        return []
+    return [f"results/robustness/chunks/{i}.json" for i in range(n)]
+
+
+#: what the chunk jobs read (the sample and the model); the merge job reads the rest of `robustness` too
+ROBUSTNESS_SAMPLE = tuple(
+    f"robustness.{k}" for k in ("n", "design", "seed", "chunks", "box")
+)

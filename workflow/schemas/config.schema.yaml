@@ -203,6 +203,74 @@ $defs:
     - fig7
     title: Figures
     type: object
+  FitEntry:
+    additionalProperties: false
+    description: A curve fit inside the pipeline (results/fits/<name>/), as `grainbreak fit` does it.
+    properties:
+      curve:
+        description: CSV file, columns Delta (m) and F (N), relative to the repository
+        title: Curve
+        type: string
+      parameter_set:
+        description: the set whose values the fixed parameters keep and the free ones start from
+        title: Parameter Set
+        type: string
+      free:
+        default:
+        - k2s
+        - alpha
+        - beta
+        description: the free parameters (model symbols or alpha, beta, kL_over_k2s)
+        items:
+          type: string
+        minItems: 1
+        title: Free
+        type: array
+      derive:
+        default: auto
+        description: 'strength set from the data''s breakage point (auto: the governing criterion''s)'
+        enum:
+        - auto
+        - C_S
+        - C_N
+        - M_C
+        - none
+        title: Derive
+      rotations:
+        default: free
+        description: discs free to rotate or locked
+        enum:
+        - free
+        - locked
+        title: Rotations
+      broken_history:
+        default: reference
+        description: broken bonds' springs from the reference or unstretched at breakage
+        enum:
+        - reference
+        - breakage
+        title: Broken History
+      broken_contact_tension:
+        anyOf:
+        - description: 'default: choices.broken_contact_tension'
+          enum:
+          - spring
+          - none
+        - type: 'null'
+        default: null
+        title: Broken Contact Tension
+      check:
+        default: profile
+        description: profile check of the Jacobian intervals
+        enum:
+        - profile
+        - none
+        title: Check
+    required:
+    - curve
+    - parameter_set
+    title: FitEntry
+    type: object
   PaperConstants:
     additionalProperties: false
     description: Values printed in Sec. 4 that we take as printed (units converted to SI where printed wrongly).
@@ -380,6 +448,127 @@ $defs:
     required:
     - k2s
     title: ParameterSet
+    type: object
+  Robustness:
+    additionalProperties: false
+    description: 'results/robustness/: every verdict of the errata report over the box of what the paper leaves
+      open.'
+    properties:
+      n:
+        default: 2048
+        description: 'points of the space-filling sample (Sobol: a power of 2 keeps its balance)'
+        maximum: 10000000
+        minimum: 2
+        title: N
+        type: integer
+      design:
+        default: sobol
+        description: scrambled Sobol sequence or Latin hypercube (scipy.stats.qmc)
+        enum:
+        - sobol
+        - lhs
+        title: Design
+      seed:
+        default: 0
+        description: random seed of the scrambling
+        minimum: 0
+        title: Seed
+        type: integer
+      chunks:
+        default: 4
+        description: 'jobs the sample is split into (cluster: raise it)'
+        minimum: 1
+        title: Chunks
+        type: integer
+      oat_values:
+        default: 9
+        description: values per continuous unknown of the one-at-a-time scan around our choices
+        maximum: 1000
+        minimum: 2
+        title: Oat Values
+        type: integer
+      bins:
+        default: 8
+        description: bins per continuous unknown of the first-order (correlation-ratio) indices
+        maximum: 100
+        minimum: 2
+        title: Bins
+        type: integer
+      box:
+        $ref: '#/$defs/RobustnessBox'
+    title: Robustness
+    type: object
+  RobustnessBox:
+    additionalProperties: false
+    description: 'What the paper leaves open, as the box of the robustness study; an unknown left out stays at our
+
+      choice.'
+    properties:
+      kL_over_k2s:
+        anyOf:
+        - description: 'k^L / k2s (not given): a list of values of kL_over_k2s (a finite number >= 0 (1; kL / k2s
+            (our choice; the paper gives no kL))) or {log: [a, b]} / {lin: [a, b]}'
+        - type: 'null'
+        default: null
+        title: Kl Over K2S
+      muL_sigmaL:
+        anyOf:
+        - description: 'mu^L sigma^L, N/m (not given): a list of values of muL_sigmaL (a finite number >= 0 (N/m;
+            lateral cap per unit radius)) or {log: [a, b]} / {lin: [a, b]}'
+        - type: 'null'
+        default: null
+        title: Mul Sigmal
+      mu_m:
+        anyOf:
+        - description: 'mu^m (printed twice): a list of values of mu_m (a finite number >= 0 (1; moment friction
+            coefficient)) or {log: [a, b]} / {lin: [a, b]}'
+        - type: 'null'
+        default: null
+        title: Mu M
+      theta_b_energy:
+        anyOf:
+        - description: 'which rotational energy enters (40): a list of values of paper_38, all_contacts'
+        - type: 'null'
+        default: null
+        title: Theta B Energy
+      broken_contact_tension:
+        anyOf:
+        - description: 'does a broken contact carry tension: a list of values of spring, none'
+        - type: 'null'
+        default: null
+        title: Broken Contact Tension
+      contacts_per_particle:
+        anyOf:
+        - description: 'N of (56): a list of whole numbers >= 1'
+        - type: 'null'
+        default: null
+        title: Contacts Per Particle
+      cell_area:
+        anyOf:
+        - description: 'V of (56), as a multiple of R^2 (''hexagonal'': 2 sqrt(3)): a list of ''hexagonal'' or multiples
+            of R^2 > 0'
+        - type: 'null'
+        default: null
+        title: Cell Area
+      stiffness_in_56:
+        anyOf:
+        - description: 'kn, kt of (56): a list of values of current, k2'
+        - type: 'null'
+        default: null
+        title: Stiffness In 56
+      tangential_from:
+        anyOf:
+        - description: 'which of (54), (55): a list of values of 4-3, 1-3, mean'
+        - type: 'null'
+        default: null
+        title: Tangential From
+      eps1_sign:
+        anyOf:
+        - description: 'the sign of eps1 in (44): a list of values of literal, expansion_positive'
+        - type: 'null'
+        default: null
+        title: Eps1 Sign
+    title: RobustnessBox
     type: object
   Sec3:
     additionalProperties: false
@@ -560,6 +749,13 @@ properties:
     $ref: '#/$defs/Crosscheck'
   benchmarks:
     $ref: '#/$defs/Benchmarks'
+  robustness:
+    $ref: '#/$defs/Robustness'
+  fits:
+    additionalProperties:
+      $ref: '#/$defs/FitEntry'
+    title: Fits
+    type: object
   studies:
     additionalProperties:
       $ref: '#/$defs/Study'

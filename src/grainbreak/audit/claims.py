@@ -56,9 +56,19 @@ def _p(base, alpha, beta, k2s, kL_ratio):
 
 
 SEC3 = {}
+#: _at_breakage results of one evaluate_claims call (the sweeps of several claims share their points)
+_SEEN = {}
 
 
 def _at_breakage(mod, p, choices):
+    key = (id(mod), tuple(sorted((k, v) for k, v in p.items() if not k.startswith("_"))),
+           tuple(sorted(choices.items())))
+    if key not in _SEEN:
+        _SEEN[key] = _breakage_quantities(mod, p, choices)
+    return _SEEN[key]
+
+
+def _breakage_quantities(mod, p, choices):
     r = evaluate(mod, p, choices)
     if r.Delta_b is None:
         return None
@@ -166,6 +176,7 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
     beta (at Fig. 7's alpha and k2s); stresses along the paper's route through Sec. 3 (config sec3)."""
     SEC3.clear()
     SEC3.update(config["sec3"])
+    _SEEN.clear()
     figs = config["figures"]
     choices = resolve_choices(config)
     kL_ratio = config["choices"]["kL_over_k2s"]

@@ -34,8 +34,13 @@ def release_effect(derived_mod, config) -> dict:
                       broken_tension=choices["broken_contact_tension"], breakage_release=how,
                       release_substeps=sol["release_substeps"])
             b = c.breakage
-            row[how] = {"F_after": b["F_after"], "F_end": float(c.F[-1]), "sliding_after": b["sliding_after"],
-                        "rolling_after": b["rolling_after"], "law_check": b["law_check"]}
+            ia = b["index_after"]
+            # at a cap with a cap > 0 (a contact in tension has a zero cap: its "rolling" is M = 0 anyway)
+            compressed = {n for n, Fn in zip(c.contacts, c.forces[ia][:, 0]) if Fn < 0}
+            row[how] = {"F_after": b["F_after"], "F_end": float(c.F[-1]),
+                        "sliding_after": [n for n in b["sliding_after"] if n in compressed],
+                        "rolling_after": [n for n in b["rolling_after"] if n in compressed],
+                        "law_check": b["law_check"]}
         for how in BREAKAGE_RELEASE:
             if how != ours:
                 row[how]["percent"] = {q: _pct(row[how][q], row[ours][q]) for q in ("F_after", "F_end")}
@@ -50,7 +55,8 @@ def release_entry(derived_mod, config):
     eff = release_effect(derived_mod, config)
     pct = {f"breakage_release={how}": {s: row[how]["percent"] for s, row in eff.items()}
            for how in BREAKAGE_RELEASE if how != ours}
-    largest = max((abs(v) for a in pct.values() for s in a.values() for v in s.values() if v is not None), default=0.0)
+    largest = max((v for a in pct.values() for s in a.values() for v in s.values() if v is not None), key=abs,
+                  default=0.0)
     capped = {s: sorted(set(row[ours]["sliding_after"]) | set(row[ours]["rolling_after"])) for s, row in eff.items()}
     checks = {f"{s}/{how}": row[how]["law_check"] for s, row in eff.items() for how in BREAKAGE_RELEASE
               if row[how]["law_check"]}
@@ -60,7 +66,7 @@ def release_entry(derived_mod, config):
         "the re-equilibrated state depends on how their force is released, which the paper does not say (it "
         "takes the energy balance (38)-(43))",
         f"our choice breakage_release = {ours!r} (config solver; gradual: {sol['release_substeps']} substeps). "
-        "Contacts at a cap after breakage (" + ours + "): " +
+        "Compressed contacts at a friction or rolling cap after breakage (" + ours + "): " +
         "; ".join(f"{s}: {', '.join(c) if c else 'none'}" for s, c in capped.items()) +
         ". Every end state checked against every contact law and cap (instantaneous: also the flow rule of "
         "its one step): " + ("all satisfied" if not checks else "; ".join(f"{k}: {v}" for k, v in checks.items())),

@@ -7,6 +7,8 @@
                         [--dmax D] [--json|--csv]  (and the parameter options above)
     grainbreak crosscheck [--quick] [--setting NAME=VALUE ...] [--out FILE] [--json]
                         (and --config --parameter-set --params --set): LAMMPS against the solver
+    grainbreak fit CURVE.csv [--free k2s,alpha,beta] [--out FIT.json] [--figure FIT.png] ...
+                        the model fitted to a measured curve (grainbreak.cli.fit)
 
 Defaults: the Fig. 5 parameter set of config/config.yaml.  Bad input: one line on stderr naming
 the key and what is allowed, exit code 2, before anything is computed.
@@ -26,8 +28,10 @@ from ..core.paths import CONFIG_FILE
 from ..core.jsonio import write_json
 from ..core.yamlio import read_yaml
 from ..model import parameters as P
+from .fit import add_fit_parser
+from .options import load_params_file, overrides as _overrides, parse_assignments
 
-__all__ = ["main", "build_parser", "QUICK", "EXIT_BAD_INPUT"]
+__all__ = ["main", "build_parser", "QUICK", "EXIT_BAD_INPUT", "parse_assignments", "load_params_file"]
 
 EXIT_BAD_INPUT = 2
 
@@ -41,41 +45,12 @@ def default_config_path():
     return CONFIG_FILE
 
 
-def parse_assignments(items, flag):
-    out = {}
-    for item in items or []:
-        if "=" not in item:
-            raise InputError(f"{flag} {item!r}: expected NAME=VALUE")
-        name, value = item.split("=", 1)
-        out[name.strip()] = value.strip()
-    return out
-
-
-def load_params_file(path):
-    data = read_yaml(path, InputError, f"--params {path}")
-    if not isinstance(data, dict):
-        raise InputError(f"--params {path}: must be a mapping of parameter names to numbers")
-    return data
-
-
 def _fmt(x, unit=""):
     if x is None:
         return "—"
     if isinstance(x, float):
         return f"{x:.6g} {unit}".strip()
     return f"{x} {unit}".strip()
-
-
-def _overrides(args):
-    """--params FILE, then --set NAME=VALUE (which wins), each value validated and named by its flag."""
-    overrides = {}
-    if args.params:
-        overrides.update(load_params_file(args.params))
-    from_set = parse_assignments(args.set, "--set")
-    overrides.update(from_set)
-    for k, v in list(overrides.items()):
-        overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params", text_ok=k in from_set)
-    return overrides
 
 
 def _inputs(args):
@@ -351,6 +326,7 @@ def build_parser():
     x.add_argument("--out", metavar="FILE", help="write the full record (as results/crosscheck/lammps.json)")
     x.add_argument("--json", action="store_true", help="machine-readable summary on stdout")
     x.set_defaults(func=cmd_crosscheck)
+    add_fit_parser(sub, _params_options)
     return ap
 
 

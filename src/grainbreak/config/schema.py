@@ -22,9 +22,11 @@ from pydantic_core import PydanticCustomError
 
 from ..core.errors import ConfigError
 from ..core.paths import SCHEMA_FILE
-from ..model.choices import (BREAKAGE_RELEASE, BROKEN_CONTACT_TENSION, CELL_AREA, EPS1_SIGN, PLOTS, ROTATIONS, ROUTES,
+from ..model.choices import (BREAKAGE_RELEASE, BROKEN_CONTACT_TENSION, BROKEN_HISTORY, CELL_AREA, EPS1_SIGN, FIT_CHECK,
+                             FIT_DERIVE, PLOTS, ROTATIONS, ROUTES,
                              STIFFNESS_IN_56, TANGENTIAL_FROM, THETA_B_ENERGY)
 from ..model.parameters import SHORTCUTS, SPEC, check_value
+from ..model.parameters import allowed as allowed_text
 
 __all__ = ["Config", "json_schema", "fail"]
 
@@ -135,6 +137,45 @@ def _cell_area(x):
 CellArea = Annotated[Any, BeforeValidator(_cell_area),
                      WithJsonSchema({"oneOf": [{"enum": list(CELL_AREA)}, {"type": "number", "exclusiveMinimum": 0}],
                                      "description": "V of (56): 'hexagonal' (2 sqrt(3) R^2) or an area in m^2"})]
+
+
+def BoxDim(name, values=None, description=""):
+    """One unknown of the robustness box: a list of its values, or (a number) a range {log: [a, b]} /
+    {lin: [a, b]} sampled continuously.  name: a model parameter / shortcut (SPEC, SHORTCUTS), or the
+    allowed values of a named choice; "integer" (whole numbers >= 1), "cell" ('hexagonal' or x R^2 > 0)."""
+    def one(x):
+        if values == "integer":
+            return _is_number(x, integer=True) and x >= 1
+        if values == "cell":
+            return x == "hexagonal" or (_is_number(x) and x > 0)
+        if values is not None:
+            return isinstance(x, str) and x in values
+        try:
+            check_value(name, x)
+            return True
+        except ConfigError:
+            return False
+
+    rule = ("whole numbers >= 1" if values == "integer" else "'hexagonal' or multiples of R^2 > 0" if values == "cell"
+            else f"values of {', '.join(values)}" if values is not None else f"values of {name} ({allowed_text(name)})")
+
+    def check(x):
+        if isinstance(x, list) and x and all(one(v) for v in x) and len(set(map(str, x))) == len(x):
+            return x
+        if values is None and isinstance(x, dict) and len(x) == 1:
+            (kind, ab), = x.items()
+            if kind in ("lin", "log") and isinstance(ab, list) and len(ab) == 2 and all(one(v) for v in ab):
+                if not ab[0] < ab[1]:
+                    fail(f".{kind} = {ab!r}: empty or reversed range (the first bound must be smaller)")
+                if kind == "log" and ab[0] <= 0:
+                    fail(f".log = {ab!r}: bounds must be > 0")
+                return x
+        fail(f" = {x!r}: must be a non-empty list of distinct {rule}"
+             + (" or a range {log: [a, b]} / {lin: [a, b]}" if values is None else "") + f" ({description})")
+
+    schema = {"description": f"{description}: a list of {rule}" + (" or {log: [a, b]} / {lin: [a, b]}"
+                                                                   if values is None else "")}
+    return Annotated[Any, BeforeValidator(check), WithJsonSchema(schema)]
 
 
 class Section(BaseModel):
@@ -249,6 +290,50 @@ class Benchmarks(Section):
                                      "(default: Fig. 5's and Fig. 7's first)")] = None
 
 
+class RobustnessBox(Section):
+    """What the paper leaves open, as the box of the robustness study; an unknown left out stays at our
+    choice."""
+
+    kL_over_k2s: Optional[BoxDim("kL_over_k2s", description="k^L / k2s (not given)")] = None
+    muL_sigmaL: Optional[BoxDim("muL_sigmaL", description="mu^L sigma^L, N/m (not given)")] = None
+    mu_m: Optional[BoxDim("mu_m", description="mu^m (printed twice)")] = None
+    theta_b_energy: Optional[BoxDim("theta_b_energy", THETA_B_ENERGY, "which rotational energy enters (40)")] = None
+    broken_contact_tension: Optional[BoxDim("broken_contact_tension", BROKEN_CONTACT_TENSION,
+                                            "does a broken contact carry tension")] = None
+    contacts_per_particle: Optional[BoxDim("contacts_per_particle", "integer", "N of (56)")] = None
+    cell_area: Optional[BoxDim("cell_area", "cell", "V of (56), as a multiple of R^2 ('hexagonal': 2 sqrt(3))")] = None
+    stiffness_in_56: Optional[BoxDim("stiffness_in_56", STIFFNESS_IN_56, "kn, kt of (56)")] = None
+    tangential_from: Optional[BoxDim("tangential_from", TANGENTIAL_FROM, "which of (54), (55)")] = None
+    eps1_sign: Optional[BoxDim("eps1_sign", EPS1_SIGN, "the sign of eps1 in (44)")] = None
+
+
+class Robustness(Section):
+    """results/robustness/: every verdict of the errata report over the box of what the paper leaves open."""
+
+    n: Num("points of the space-filling sample (Sobol: a power of 2 keeps its balance)", 2, 10**7, integer=True) = 2048
+    design: Choice(("sobol", "lhs"), "scrambled Sobol sequence or Latin hypercube (scipy.stats.qmc)") = "sobol"
+    seed: Num("random seed of the scrambling", 0, integer=True) = 0
+    chunks: Num("jobs the sample is split into (cluster: raise it)", 1, integer=True) = 4
+    oat_values: Num("values per continuous unknown of the one-at-a-time scan around our choices", 2, 1000,
+                    integer=True) = 9
+    bins: Num("bins per continuous unknown of the first-order (correlation-ratio) indices", 2, 100, integer=True) = 8
+    box: RobustnessBox = Field(default_factory=RobustnessBox)
+
+
+class FitEntry(Section):
+    """A curve fit inside the pipeline (results/fits/<name>/), as `grainbreak fit` does it."""
+
+    curve: Name("CSV file, columns Delta (m) and F (N), relative to the repository")
+    parameter_set: Name("the set whose values the fixed parameters keep and the free ones start from")
+    free: Names("the free parameters (model symbols or alpha, beta, kL_over_k2s)") = ["k2s", "alpha", "beta"]
+    derive: Choice(FIT_DERIVE, "strength set from the data's breakage point (auto: the governing criterion's)") = "auto"
+    rotations: Choice(ROTATIONS, "discs free to rotate or locked") = "free"
+    broken_history: Choice(BROKEN_HISTORY, "broken bonds' springs from the reference or unstretched at breakage") = \
+        "reference"
+    broken_contact_tension: Optional[Choice(BROKEN_CONTACT_TENSION, "default: choices.broken_contact_tension")] = None
+    check: Choice(FIT_CHECK, "profile check of the Jacobian intervals") = "profile"
+
+
 class Study(Section):
     """A parameter study (results/studies/<name>/); `vary` is checked in grainbreak.config.validate."""
 
@@ -274,6 +359,8 @@ class Config(Section):
     sec3: Sec3 = Field(default_factory=Sec3)
     crosscheck: Crosscheck = Field(default_factory=Crosscheck)
     benchmarks: Benchmarks = Field(default_factory=Benchmarks)
+    robustness: Robustness = Field(default_factory=Robustness)
+    fits: dict[str, FitEntry] = Field(default_factory=dict)
     studies: dict[str, Study] = Field(default_factory=dict)
 
 

@@ -147,6 +147,19 @@ def validate_config(raw, where="config") -> dict:
             raise ConfigError(f"{where}: benchmarks.stress_test_sets: {n!r} must be given by alpha, beta and k2s")
     for name, st in cfg["studies"].items():
         _check_study(name, st, cfg, where)
+    for name, ft in cfg["fits"].items():
+        w = f"{where}: fits.{name}"
+        if not STUDY_NAME.match(str(name)):
+            raise ConfigError(f"{w}: a fit name must be letters, digits and _ (starting with a letter)")
+        _refers(ft["parameter_set"], sets, f"fits.{name}.parameter_set", where)
+        bad = [n for n in ft["free"] if n not in SPEC and n not in SHORTCUTS]
+        if bad or len(set(ft["free"])) != len(ft["free"]):
+            raise ConfigError(f"{w}.free = {ft['free']!r}: each once, from {' '.join(list(SPEC) + list(SHORTCUTS))}")
+    rob = cfg["robustness"]
+    if not rob["box"]:
+        raise ConfigError(f"{where}: robustness.box: must name at least one unknown to vary")
+    if rob["chunks"] > rob["n"]:
+        raise ConfigError(f"{where}: robustness.chunks = {rob['chunks']!r}: must not exceed robustness.n ({rob['n']})")
     return cfg
 
 

@@ -8,7 +8,7 @@ code that implements a choice branches on these names.
 from __future__ import annotations
 
 __all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY", "BREAKAGE_RELEASE",
-           "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "ROUTES", "PLOTS"]
+           "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "ROUTES", "PLOTS", "FIT_DERIVE", "FIT_CHECK"]
 
 #: which rotational energy enters psi_after of (40)
 THETA_B_ENERGY = ("paper_38", "all_contacts")
@@ -31,6 +31,11 @@ CELL_AREA = ("hexagonal",)  # or an area in m^2
 STIFFNESS_IN_56 = ("current", "k2")
 TANGENTIAL_FROM = ("4-3", "1-3", "mean")
 EPS1_SIGN = ("literal", "expansion_positive")
+
+# curve fits (config `fits`, `grainbreak fit`; grainbreak.verify.fit): the strength set from the data's
+# breakage point (auto: the governing criterion's), and the check of the intervals
+FIT_DERIVE = ("auto", "C_S", "C_N", "M_C", "none")
+FIT_CHECK = ("profile", "none")
 
 # parameter studies (config `studies`; grainbreak.outputs.studies implements them)
 ROUTES = ("closed", "events", "incremental")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ..audit.entry import ERRATA, STATUSES
 from .manifest import TIMING_FILES
+from .report_extra import release_view, robustness_view
 
 __all__ = ["ERRATA", "STATUSES", "TIMING_FILES", "TIMING_NOTE", "build", "routes", "accuracy_view", "num",
            "impact_text", "bench_rows", "verdict_text", "md_escape"]
@@ -32,7 +33,7 @@ def routes(sec3_figs: dict) -> list:
 
 
 def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None,
-          bench=None) -> dict:
+          bench=None, robustness=None) -> dict:
     entries = checks["entries"] + impact["extra_entries"]
     by_id = {}
     for e in entries:
@@ -62,6 +63,8 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
         "validity": impact["summary"]["validity"],
         "routes": routes(sec3_figs or {}),
+        "release": release_view(entries),
+        "robustness": robustness_view(robustness),
         "benchmarks": accuracy_view(bench or {}),
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,

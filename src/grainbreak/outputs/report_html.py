@@ -7,6 +7,7 @@ from __future__ import annotations
 import html
 
 from .report import TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, num, verdict_text
+from .report_extra import release_html, robustness_html
 
 __all__ = ["to_html", "mathml", "CSS"]
 
@@ -95,13 +96,16 @@ def to_html(rep: dict) -> str:
           f"<td>{num(r['Delta_b'], '{:.5g}')}</td><td>{num(r['F_b'], '{:.5g}')}</td>"
           f"<td>{num(r['F_after'], '{:.5g}')}</td></tr>" for r in rep["routes"]]
     H.append("</table>")
+    H += release_html(rep)
     H += bench_html(rep.get("benchmarks") or {})
     H.append("<h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
         v = verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"
                  f"<td>{esc(v)}</td><td>{'<br>'.join(esc(x) for x in c['evidence'])}</td></tr>")
-    H.append("</table><h2>Transcription doubts</h2><ul>")
+    H.append("</table>")
+    H += robustness_html(rep)
+    H.append("<h2>Transcription doubts</h2><ul>")
     H += [f"<li>({esc(d['id'])}): {esc('; '.join(d['notes']))}</li>" for d in rep["transcription_doubts"]] or ["<li>none</li>"]
     H.append("</ul></body></html>")
     return "\n".join(H)

@@ -6,6 +6,7 @@ import json
 
 from .report import (ERRATA, STATUSES, TIMING_FILES, TIMING_NOTE, accuracy_view, bench_rows, impact_text, md_escape,
                      num, verdict_text)
+from .report_extra import release_md, robustness_md
 
 __all__ = ["to_markdown"]
 
@@ -66,11 +67,13 @@ def to_markdown(rep: dict) -> str:
           "| figure | set | route | criterion | Δ_b (m) | F_b (N) | F after (N) |", "|---|---|---|---|---|---|---|"]
     L += [f"| {r['figure']} | {r['set']} | {r['route']} | {r['criterion']} | {num(r['Delta_b'], '{:.5g}')} | "
           f"{num(r['F_b'], '{:.5g}')} | {num(r['F_after'], '{:.5g}')} |" for r in rep["routes"]]
+    L += release_md(rep)
     L += bench_md(rep.get("benchmarks") or {})
     L += ["", "## Claims of Sec. 2.4 and Sec. 4", "", "| id | claim | verdict | evidence |", "|---|---|---|---|"]
     for c in rep["claims"]:
         v = verdict_text(c)
         L.append(f"| {c['id']} | {md_escape(c['reading'])} | {v} | {md_escape(' / '.join(c['evidence']))} |")
+    L += robustness_md(rep)
     L += ["", "## Every entry", "", "| id | item | status | evidence |", "|---|---|---|---|"]
     for e in rep["entries"]:
         L.append(f"| ({e['id']}) | {e['item']} | {e['status']} | {md_escape(e['evidence'])} |")

@@ -1,0 +1,23 @@
+rule fit:
+    """A curve fit of config `fits` (grainbreak.verify.fit): values, intervals, identifiability, figure."""
+    input:
+        curve=lambda wildcards: config["fits"][wildcards.fit]["curve"],
+        code=code("fit_curve.py"),
+    output:
+        json="results/fits/{fit}/fit.json",
+        pdf="results/fits/{fit}/fit.pdf",
+        png="results/fits/{fit}/fit.png",
+    log:
+        "results/logs/fits/{fit}.log",
+    conda:
+        "../envs/grainbreak.yaml"
+    params:
+        config=lambda wildcards: job_config(
+            *MODEL,
+            f"fits.{wildcards.fit}",
+            "solver.breakage_release",
+            "solver.release_substeps",
+            sets=[config["fits"][wildcards.fit]["parameter_set"]],
+        ),
+    script:
+        "../scripts/fit_curve.py"
