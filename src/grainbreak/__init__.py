@@ -4,21 +4,23 @@ The package map (the one map; README and docs/glossary.md point here).  Layers, 
 module imports only from its own layer's package and from the layers below (the import-linter
 contract in pyproject.toml, run by tests/test_architecture.py):
 
-    cli        the `grainbreak` command line: breakage, curve, crosscheck
+    cli        the `grainbreak` command line: breakage, curve, crosscheck (commands), fit; options
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
-    outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
-               report_html (the errata report), site (results/report.html), studies (parameter
-               studies), manifest (reproducible bytes, the one list of timing files)
+    outputs    figdata, figures, plots, robustness_plot, fit_plot, mpl (figure data and drawing);
+               report, report_md, report_html, report_extra (the errata report), site
+               (results/report.html), studies (parameter studies), manifest (reproducible bytes,
+               the one list of timing files)
     audit      check (driver), references, compare, correction, context, indices, numeric (the
-               equation check); conventions, parameters, sec3, impact, claims; entry (statuses)
+               equation check); conventions, parameters, sec3, impact, claims, release; robustness,
+               robustness_summary (every verdict over the unknowns); entry (statuses)
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
-               (engine, compare: the LAMMPS cross-check)
+               (engine, compare: the LAMMPS cross-check); fit, fit_stats (calibration from a curve)
     generated  loader (a job's generated module), cache (derived, mpmath, printed modules)
     paper      transcription (paper/ files), units (dimensions), printed (printed closed forms)
     solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one
-               contact-mode classification), assembly, newton, incremental, event_model, events,
-               results                                                   [never imports sympy]
+               contact-mode classification), assembly, newton, release (at breakage), incremental,
+               event_model, events, results                              [never imports sympy]
     symbolic   symbols, parsing (restricted parser), derivation, codegen (numpy and mpmath code)
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
                table, Sec. 4 rules), choices, sweeps, homogenization (Sec. 3)  [never imports sympy]

@@ -9,4 +9,5 @@ __all__, __getattr__, __dir__ = exports(__name__, {
     "criteria": ["reachability", "governing", "governing_vector"],
     "incremental": ["solve", "Curve"],
     "events": ["solve_events", "EventPath"],
+    "release": ["violations", "check_release"],
 })
