@@ -118,3 +118,23 @@ def test_bad_release_refused(issue_point, how, n):
         inc.solve(p, dmax=dmax, steps=10, breakage_release=how, release_substeps=n)
     with pytest.raises(ConfigError, match="release"):
         solve_events(p, dmax=dmax, breakage_release=how, release_substeps=n)
+
+
+def test_cli_release_flag():
+    import json
+    import subprocess
+    import sys
+
+    out = {}
+    for how in ("instantaneous", "gradual"):
+        r = subprocess.run([sys.executable, "-m", "grainbreak.cli", "breakage", "--solver", "incremental", "--json",
+                            "--release", how, *sum((["--set", f"{k}={v}"] for k, v in ISSUE.items()), [])],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+        d = json.loads(r.stdout)
+        assert d["breakage_release"] == how
+        out[how] = d["F_after"]
+    assert abs(out["gradual"] - INDEPENDENT_GRADUAL) < 1e-4 and out["instantaneous"] > out["gradual"]
+    r = subprocess.run([sys.executable, "-m", "grainbreak.cli", "breakage", "--solver", "incremental",
+                        "--release-substeps", "0"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1

@@ -8,6 +8,8 @@ rule site:
         study_png=expand("results/studies/{study}/figure.png", study=STUDIES),
         study_summary=expand("results/studies/{study}/summary.json", study=STUDIES),
         notebook="results/notebook/notebook.html",
+        robustness="results/robustness/robustness.png",
+        fits=expand("results/fits/{fit}/fit.png", fit=FITS),
         code=code("site.py"),
     output:
         "results/report.html",

@@ -14,6 +14,11 @@ from grainbreak.outputs.site import site_html
 
 studies = {os.path.basename(os.path.dirname(png)): (png, summ)
            for png, summ in zip(snakemake.input.study_png, snakemake.input.study_summary)}
+extras = [(snakemake.input.robustness, "Every verdict of the errata report over the box of what the paper leaves "
+            "open: shares of the box, first-order indices, the Fig. 5 numbers (results/robustness/).",
+            snakemake.input.robustness[:-4] + ".json")]
+extras += [(png, f"Curve fit {os.path.basename(os.path.dirname(png))}: data, fitted event path, residuals "
+            "(config fits, grainbreak fit).", png[:-4] + ".json") for png in snakemake.input.fits]
 page = site_html("results", snakemake.input.figures, studies, notebook=snakemake.input.get("notebook"),
-                 errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision)
+                 errata_json=snakemake.input.errata, work_precision=snakemake.input.work_precision, extras=extras)
 write_text(snakemake.output[0], page)

@@ -105,7 +105,7 @@ def text(out):
     L.append("correlation: " + "; ".join(
         " ".join("  —  " if c is None else f"{c:+.3f}" for c in row) for row in out["correlation"]))
     L += [f"identifiability: {s}" for s in ident["sentences"]] or ["identifiability: every free parameter is determined"]
-    if out["profile_check"] is not None:
+    if out["profile_check"]:
         L.append("profile check (dRSS / t^2 s^2 at the interval ends; 1 = the Jacobian interval holds): " + "; ".join(
             f"{k} {v['dRSS_over_t2s2'][0]:.3f}, {v['dRSS_over_t2s2'][1]:.3f}{'' if v['confirmed'] else ' NOT confirmed'}"
             for k, v in out["profile_check"].items()))

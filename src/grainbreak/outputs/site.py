@@ -12,7 +12,8 @@ from .report_html import CSS
 __all__ = ["site_html"]
 
 
-def site_html(results_dir, figures, studies, notebook=None, errata_json=None, work_precision=None) -> str:
+def site_html(results_dir, figures, studies, notebook=None, errata_json=None, work_precision=None,
+              extras=()) -> str:
     """results/report.html: one offline page linking every artefact of the build (relative links),
     with the figures shown and a caption each."""
     esc = html.escape
@@ -57,5 +58,10 @@ def site_html(results_dir, figures, studies, notebook=None, errata_json=None, wo
         H.append(f"<figure><img src='{rel(png)}' alt='{esc(name)}'><figcaption>{esc(name)}: {esc(str(s['vary']))} "
                  f"around {esc(s['base'])} ({esc(s['route'])}); {esc(moves)}; criteria {esc(str(s['criteria']))}. "
                  f"<a href='{rel(os.path.dirname(png))}/data.csv'>data</a></figcaption></figure>")
+    if extras:
+        H.append("<h2>Robustness and calibration</h2>")
+    for png, caption, data in extras:  # (figure, caption, the data file it draws)
+        H.append(f"<figure><a href='{rel(png)[:-4]}.pdf'><img src='{rel(png)}' alt='{esc(caption)}'></a>"
+                 f"<figcaption>{esc(caption)} (<a href='{rel(data)}'>data</a>)</figcaption></figure>")
     H.append("</body></html>")
     return "\n".join(H)

@@ -43,8 +43,9 @@ def identifiability(J, names, scale):
         null.append({n: float(c) for n, c in zip(names, v)})
         if len(involved) == 1:
             sentences.append(f"{involved[0][0]} is not identifiable from this curve: the curve does not change with "
-                             f"it (its column of the scaled Jacobian is {np.linalg.norm(Js[:, names.index(involved[0][0])]):.1e}"
-                             " of the largest singular value)")
+                             f"it (the norm of its column of the scaled Jacobian is "
+                             f"{np.linalg.norm(Js[:, names.index(involved[0][0])]) / max(sv[0], 1e-300):.1e} of the "
+                             "largest singular value)")
         else:
             combo = " * ".join(f"{n}^{c:+.3g}" for n, c in involved)
             sentences.append(f"{', '.join(n for n, _ in involved)} are not separately identifiable from this curve: "
