@@ -29,9 +29,11 @@ SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
 BENCH_JOBS = {"mp_reference", "work_precision", "fig_work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}
 SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
+ROBUSTNESS_JOBS = {"robustness_chunk", "robustness_merge"}  # every verdict over the unknowns (closed forms)
+FIT_JOBS = {"fit"}
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
 ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "fig5", "check_claims", "all"} | ERRATA_JOBS | SEC3_JOBS
-            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | MANIFEST_JOB)
+            | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | MANIFEST_JOB | ROBUSTNESS_JOBS | FIT_JOBS)
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -139,7 +141,8 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
 
 @pytest.mark.parametrize("eq, expected", [
     ("12", ERRATA_JOBS | SHOW_JOBS | MANIFEST_JOB),  # not used by any figure: only the check and the report (and its readers)
-    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | MANIFEST_JOB | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
+    ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | MANIFEST_JOB | ROBUSTNESS_JOBS  # the robustness uses the printed forms
+     | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
     work, _ = built

@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import html
 
-__all__ = ["robustness_view", "release_view", "robustness_md", "robustness_html", "release_md", "release_html"]
+__all__ = ["robustness_view", "release_view", "robustness_md", "robustness_html", "release_md",
+           "release_html"]
 
 KIND_LABEL = {"claim": "claim", "finding": "validity finding", "fig5_category": "Fig. 5", "fig5_number": "Fig. 5 number"}
 
@@ -107,12 +108,17 @@ def _release_rows(rows):
                    ", ".join(r["capped"]) or "none"] for r in rows]
 
 
+def _release_head(hows):
+    return ["set", *[f"F after, {h} (N)" for h in hows], *[f"{h} vs ours" for h in hows],
+            "at a cap after breakage (compressed)"]
+
+
 def release_md(rep):
     rows = rep.get("release")
     if not rows:
         return []
     hows, table = _release_rows(rows)
-    head = ["set", *[f"F after, {h} (N)" for h in hows], *[f"{h} vs ours" for h in hows], "at a cap after breakage (compressed)"]
+    head = _release_head(hows)
     L = ["", "## Release of the bonds' force at breakage", "", RELEASE_INTRO, "",
          "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     L += ["| " + " | ".join(t) + " |" for t in table]
@@ -124,7 +130,7 @@ def release_html(rep):
     if not rows:
         return []
     hows, table = _release_rows(rows)
-    head = ["set", *[f"F after, {h} (N)" for h in hows], *[f"{h} vs ours" for h in hows], "at a cap after breakage (compressed)"]
+    head = _release_head(hows)
     H = ["<h2>Release of the bonds' force at breakage</h2>", f"<p>{html.escape(RELEASE_INTRO)}</p><table><tr>"
          + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>"]
     H += ["<tr>" + "".join(f"<td>{html.escape(x)}</td>" for x in t) + "</tr>" for t in table]
