@@ -17,6 +17,8 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/errata.smk"
 include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/studies.smk"
+include: "workflow/rules/robustness.smk"
+include: "workflow/rules/fits.smk"
 include: "workflow/rules/notebook.smk"
 include: "workflow/rules/site.smk"
 include: "workflow/rules/crosscheck.smk"
@@ -36,5 +38,7 @@ rule all:
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
         rules.captions.output,
+        rules.robustness_merge.output,
+        expand("results/fits/{fit}/fit.json", fit=FITS),
         rules.site.output,
         "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

@@ -4,27 +4,29 @@ The package map (the one map; README and docs/glossary.md point here).  Layers, 
 module imports only from its own layer's package and from the layers below (the import-linter
 contract in pyproject.toml, run by tests/test_architecture.py):
 
-    cli        commands (the `grainbreak` command line: breakage, curve, crosscheck), audit
+    cli        commands (the `grainbreak` command line: breakage, curve, crosscheck), audit, fit; options
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
-    outputs    figdata, figures, plots, mpl (figure data and drawing); report, report_md,
-               report_html (the errata report), site (results/report.html), offline (MathML at build
-               time, the scan for external loads), captions (every caption in words, for Snakemake's
-               report and the page), studies (parameter studies), manifest (reproducible bytes, the
-               one list of timing files)
+    outputs    figdata, figures, plots, robustness_plot, fit_plot, mpl (figure data and drawing);
+               report, report_md, report_html, report_extra (the errata report), site
+               (results/report.html), offline (MathML at build time, the scan for external loads),
+               captions (every caption in words, for Snakemake's report and the page), studies
+               (parameter studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
                (the equation check), incremental (per-item cache); conventions, parameters, sec3,
-               impact, claims, claims_file; mechanics, micropolar, mechanics_impact (the breakage
-               step and Sec. 3 as mechanics); entry
+               impact, claims, claims_file, release; mechanics, micropolar, mechanics_impact (the
+               breakage step and Sec. 3 as mechanics); robustness, robustness_summary (every
+               verdict over the unknowns); entry
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
-               (our DEM: engine, probe, errors; compare, runs, sets: the cross-check)
+               (our DEM: engine, probe, errors; compare, runs, sets: the cross-check); fit, fit_stats
+               (calibration from a curve)
     generated  loader (a job's generated module), keys (what produced it), cache (derived, mpmath,
                printed modules)
     paper      files (paper/ read and checked, no sympy), transcription (with sympy), units
                (dimensions), printed (printed closed forms)
     solve      closedform, criteria (one criterion rule, scalar and vector), kinematics, laws (one
-               contact-mode classification), assembly, newton, incremental, event_model, events,
-               results                                                   [never imports sympy]
+               contact-mode classification), assembly, newton, release (at breakage), incremental,
+               event_model, events, results                              [never imports sympy]
     symbolic   symbols, grammar (the restricted grammar, no sympy), parsing (restricted parser),
                derivation, codegen (numpy and mpmath code)
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one

@@ -10,6 +10,8 @@ rule site:
         captions=[CAPTIONS[f] for f in ("fig5", "fig6", "fig7")],
         study_captions="results/captions/studies.json",
         notebook="results/notebook/notebook.html",
+        robustness="results/robustness/robustness.png",
+        fits=expand("results/fits/{fit}/fit.png", fit=FITS),
         code=code("site.py"),
     output:
         "results/report.html",

@@ -12,6 +12,8 @@ of Sec. 3 (READINGS); where a verdict holds by construction of the method ((42)-
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from ..core.errors import TranscriptionError
@@ -43,9 +45,19 @@ SEC3_READINGS = {"internal_variables": INTERNAL_VARIABLES, "eps2_gauge": EPS2_GA
 #: readings of sec3.internal_variables with eps^p = 0 before breakage for the stress claims, the strain
 #: axis and the volumetric strain for the strain and contraction claims
 READINGS = {"sigma": ("internal_variables",), "strain": ("eps2_gauge",), "contraction": ("volumetric_strain", "eps2_gauge")}
+#: _at_breakage results of one evaluate_claims call (the sweeps of several claims share their points)
+_SEEN = {}
 
 
 def _at_breakage(mod, p, choices, sec3):
+    key = (id(mod), json.dumps({k: v for k, v in p.items() if not k.startswith("_")}, sort_keys=True, default=str),
+           json.dumps(choices, sort_keys=True, default=str), json.dumps(sec3, sort_keys=True, default=str))
+    if key not in _SEEN:
+        _SEEN[key] = _breakage_quantities(mod, p, choices, sec3)
+    return _SEEN[key]
+
+
+def _breakage_quantities(mod, p, choices, sec3):
     r = evaluate(mod, p, choices)
     if r.Delta_b is None:
         return None
@@ -193,6 +205,7 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
     pair of Fig. 6, the beta pair of Fig. 7) and over sweeps of alpha (at Fig. 6's beta and k2s) and of
     beta (at Fig. 7's alpha and k2s); stresses along the paper's route through Sec. 3 (config sec3)."""
     sec3 = config["sec3"]
+    _SEEN.clear()
     figs = config["figures"]
     choices = resolve_choices(config)
     kL_ratio = config["choices"]["kL_over_k2s"]

@@ -9,6 +9,8 @@
                         (and --config --parameter-set --params --set): LAMMPS against the solver
     grainbreak audit    [N ...] [--item NAME ...] [--file FILE ...] [--json] [--no-cache]
                         printed equations checked against the derivation (grainbreak.cli.audit)
+    grainbreak fit CURVE.csv [--free k2s,alpha,beta] [--out FIT.json] [--figure FIT.png] ...
+                        the model fitted to a measured curve (grainbreak.cli.fit)
 
 Defaults: the Fig. 5 parameter set of config/config.yaml.  Bad input: one line on stderr naming
 the key and what is allowed, exit code 2, before anything is computed.
@@ -28,8 +30,10 @@ from ..core.jsonio import dumps, write_json
 from ..core.yamlio import read_yaml
 from ..model import parameters as P
 from .audit import add_parser as add_audit_parser
+from .fit import add_fit_parser
+from .options import load_params_file, overrides as _overrides, parse_assignments
 
-__all__ = ["main", "build_parser", "QUICK", "EXIT_BAD_INPUT"]
+__all__ = ["main", "build_parser", "QUICK", "EXIT_BAD_INPUT", "parse_assignments", "load_params_file"]
 
 EXIT_BAD_INPUT = 2
 
@@ -43,41 +47,12 @@ def default_config_path():
     return CONFIG_FILE
 
 
-def parse_assignments(items, flag):
-    out = {}
-    for item in items or []:
-        if "=" not in item:
-            raise InputError(f"{flag} {item!r}: expected NAME=VALUE")
-        name, value = item.split("=", 1)
-        out[name.strip()] = value.strip()
-    return out
-
-
-def load_params_file(path):
-    data = read_yaml(path, InputError, f"--params {path}")
-    if not isinstance(data, dict):
-        raise InputError(f"--params {path}: must be a mapping of parameter names to numbers")
-    return data
-
-
 def _fmt(x, unit=""):
     if x is None:
         return "—"
     if isinstance(x, float):
         return f"{x:.6g} {unit}".strip()
     return f"{x} {unit}".strip()
-
-
-def _overrides(args):
-    """--params FILE, then --set NAME=VALUE (which wins), each value validated and named by its flag."""
-    overrides = {}
-    if args.params:
-        overrides.update(load_params_file(args.params))
-    from_set = parse_assignments(args.set, "--set")
-    overrides.update(from_set)
-    for k, v in list(overrides.items()):
-        overrides[k] = P.check_value(k, v, "--set" if k in from_set else "--params", text_ok=k in from_set)
-    return overrides
 
 
 def _inputs(args):
@@ -97,7 +72,7 @@ def _check_solver_args(args):
         raise InputError(f"--dmax {args.dmax}: must be a finite length > 0 (m)")
 
 
-def _incremental(p, choices, args):
+def _incremental(p, choices, args, cfg):
     from ..generated.cache import derived_module
     from ..solve.closedform import breakage
     from ..solve.incremental import solve
@@ -107,8 +82,13 @@ def _incremental(p, choices, args):
     if dmax is None:  # past the closed-form breakage point, so that the drop is on the curve
         ref = breakage(derived_module(), p, choices)
         dmax = 1.5 * (ref.Delta_b or 1e-5)
+    if args.release_substeps is not None and args.release_substeps < 1:
+        raise InputError(f"--release-substeps {args.release_substeps}: must be a whole number >= 1")
+    sol = cfg["solver"]
     return solve(p, dmax=dmax, steps=args.steps, rotations=args.rotations,
-                 broken_tension=choices["broken_contact_tension"])
+                 broken_tension=choices["broken_contact_tension"],
+                 breakage_release=args.release or sol["breakage_release"],
+                 release_substeps=args.release_substeps or sol["release_substeps"])
 
 
 def cmd_breakage(args):
@@ -119,7 +99,7 @@ def cmd_breakage(args):
     if args.solver == "incremental":
         if args.equations != "derived":
             raise InputError("--equations printed goes with --solver closed (the printed closed forms)")
-        return _print_incremental_breakage(_incremental(p, choices, args), p, choices, args)
+        return _print_incremental_breakage(_incremental(p, choices, args, cfg), p, choices, args)
     mod = derived_module() if args.equations == "derived" else printed_module()
     res = breakage(mod, p, choices, args.equations)
     out = {
@@ -178,6 +158,7 @@ def _print_incremental_breakage(curve, p, choices, args):
         "theta_status": "the mechanical route re-equilibrates the assembly; no energy-balance rotation",
         "status": "ok" if b else "no breakage up to --dmax",
         "after_breakage": {k: b[k] for k in ("sliding_after", "rolling_after", "open_after") if k in b} if b else {},
+        "breakage_release": b["release"] if b else None,
         "max_residual": float(curve.residual.max()), "max_energy_imbalance": float(abs(curve.imbalance).max()),
         "units": {"Delta_b": "m", "F_b": "N", "F_after": "N", "k_pre": "N/m"},
         "sign_convention": "Delta_b, F_b, F_after are magnitudes of the downward push and compressive force",
@@ -185,12 +166,12 @@ def _print_incremental_breakage(curve, p, choices, args):
     if args.json:
         sys.stdout.write(dumps(out))
         return 0
-    for k in ("solver", "rotations", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b", "F_after",
-              "max_residual"):
+    for k in ("solver", "rotations", "breakage_release", "K1e", "K2e", "k_pre", "criterion", "Delta_b", "F_b",
+              "F_after", "max_residual"):
         unit = out["units"].get(k, "")
-        print(f"{k:<14} {_fmt(out[k], unit)}")
+        print(f"{k:<16} {_fmt(out[k], unit)}")
     for k, v in out["after_breakage"].items():
-        print(f"{k:<14} {', '.join(v) if v else 'none'}")
+        print(f"{k:<16} {', '.join(v) if v else 'none'}")
     return 0
 
 
@@ -206,7 +187,7 @@ def cmd_curve(args):
         rows = [{"Delta": d, "F": f} for d, f in pts]
         meta = {"solver": "closed", "note": "piecewise linear: event points (origin, breakage, drop)"}
     else:
-        curve = _incremental(p, choices, args)
+        curve = _incremental(p, choices, args, cfg)
         rows = []
         for i in range(len(curve.F)):
             row = {"Delta": float(curve.Delta_push[i]) + 0.0, "F": float(curve.F[i]) + 0.0}
@@ -322,6 +303,9 @@ def _common(sp):
                     help="incremental solver: discs free to rotate (Sec. 2.1) or locked (the paper's kinematics)")
     sp.add_argument("--steps", type=int, default=200, help="incremental solver: load steps")
     sp.add_argument("--dmax", type=float, default=None, help="incremental solver: final push (m)")
+    sp.add_argument("--release", choices=("instantaneous", "gradual"), default=None,
+                    help="incremental solver: how the bonds' force is released at breakage (default: config solver)")
+    sp.add_argument("--release-substeps", type=int, default=None, help="incremental solver: steps of --release gradual")
     sp.add_argument("--json", action="store_true", help="machine-readable output (SI units)")
 
 
@@ -348,6 +332,7 @@ def build_parser():
     x.add_argument("--json", action="store_true", help="machine-readable summary on stdout")
     x.set_defaults(func=cmd_crosscheck)
     add_audit_parser(sub)
+    add_fit_parser(sub, _params_options)
     return ap
 
 

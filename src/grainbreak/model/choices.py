@@ -7,9 +7,10 @@ code that implements a choice branches on these names.
 
 from __future__ import annotations
 
-__all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY",
+__all__ = ["CHOICES", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "ROTATIONS", "BROKEN_HISTORY", "BREAKAGE_RELEASE",
            "STIFFNESS_IN_56", "TANGENTIAL_FROM", "EPS1_SIGN", "CELL_AREA", "INTERNAL_VARIABLES", "EPS2_GAUGE",
-           "VOLUMETRIC_STRAIN", "FL_SIGN", "FABRIC", "OMEGA_AT", "OMEGA_AT_FACTOR", "ROUTES", "PLOTS"]
+           "VOLUMETRIC_STRAIN", "FL_SIGN", "FABRIC", "OMEGA_AT", "OMEGA_AT_FACTOR", "ROUTES", "PLOTS", "FIT_DERIVE",
+           "FIT_CHECK"]
 
 #: which rotational energy enters psi_after of (40)
 THETA_B_ENERGY = ("paper_38", "all_contacts")
@@ -23,6 +24,9 @@ ROTATIONS = ("free", "locked")
 #: where a broken contact's tangential and rolling springs start: the reference configuration, or
 #: unstretched at breakage (as a DEM code creates a fresh contact)
 BROKEN_HISTORY = ("reference", "breakage")
+#: how the force the bonds carried is released at breakage: one implicit step, or in substeps
+#: (grainbreak.solve.release)
+BREAKAGE_RELEASE = ("instantaneous", "gradual")
 
 # Sec. 3 (config `sec3`)
 CELL_AREA = ("hexagonal",)  # or an area in m^2
@@ -46,6 +50,11 @@ FABRIC = ("isotropic", "disc3")
 OMEGA_AT = ("centre_b", "contact_point", "centre_a")
 #: the factor of the 2 R^2 kappa.n term of (9) for each OMEGA_AT (1 - 2 s, s the fraction of the way b -> a)
 OMEGA_AT_FACTOR = {"centre_b": 1.0, "contact_point": 0.0, "centre_a": -1.0}
+
+# curve fits (config `fits`, `grainbreak fit`; grainbreak.verify.fit): the strength set from the data's
+# breakage point (auto: the governing criterion's), and the check of the intervals
+FIT_DERIVE = ("auto", "C_S", "C_N", "M_C", "none")
+FIT_CHECK = ("profile", "none")
 
 # parameter studies (config `studies`; grainbreak.outputs.studies implements them)
 ROUTES = ("closed", "events", "incremental")

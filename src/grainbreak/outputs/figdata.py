@@ -129,7 +129,8 @@ def sec3_data(cfg, fig, derived_mod, printed_mod):
                                         "validity": res.validity}
         ref = entry["closed_derived"]["breakage"]["Delta_b"] or 1e-5
         path = solve_events(p, dmax=sol["dmax_over_delta_b"] * ref, rotations=sol["rotations"],
-                            broken_tension=choices["broken_contact_tension"])
+                            broken_tension=choices["broken_contact_tension"],
+                            breakage_release=sol["breakage_release"], release_substeps=sol["release_substeps"])
         pts, index = along_events(path, sec3, per_segment=SEGMENT_POINTS)
         ib = path_points(path)[1]
         entry["solver"] = {"breakage": _breakage(path.breakage), "points": _slim(pts),

@@ -9,6 +9,7 @@ from __future__ import annotations
 from ..audit.entry import ERRATA, STATUSES
 from ..model.parameters import ratios
 from .manifest import TIMING_FILES
+from .report_extra import release_view, robustness_view
 
 __all__ = ["ERRATA", "STATUSES", "TIMING_FILES", "TIMING_NOTE", "build", "routes", "accuracy_view", "num", "sci",
            "impact_text", "bench_rows", "bench_parts", "verdict_text", "md_escape"]
@@ -39,7 +40,7 @@ def routes(sec3_figs: dict) -> list:
 
 
 def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None,
-          bench=None) -> dict:
+          bench=None, robustness=None) -> dict:
     entries = checks["entries"] + impact["extra_entries"]
     by_id = {}
     for e in entries:
@@ -70,6 +71,8 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
         "printed_vs_derived_percent": impact["summary"]["printed_vs_derived_percent"],
         "validity": impact["summary"]["validity"],
         "routes": routes(sec3_figs or {}),
+        "release": release_view(entries),
+        "robustness": robustness_view(robustness),
         "benchmarks": accuracy_view(bench or {}),
         "transcription_doubts": doubts,
         "equations_latex": equations_latex,

@@ -18,7 +18,7 @@ def _caption(text):
 
 
 def site_html(results_dir, figures, studies, notebook=None, errata_json=None, work_precision=None,
-              captions=None, study_captions=None) -> str:
+              captions=None, study_captions=None, extras=()) -> str:
     """results/report.html: one offline page linking every artefact of the build (relative links),
     with the figures shown and a caption each.  captions: {figure: caption text}, study_captions:
     {study: caption text} (rule captions: in words, with the build's numbers)."""
@@ -58,5 +58,10 @@ def site_html(results_dir, figures, studies, notebook=None, errata_json=None, wo
         H.append(f"<figure><img src='{rel(png)}' alt='{esc(name)}'><figcaption>{_caption(study_captions.get(name, name))}"
                  f"<p><a href='{rel(os.path.dirname(png))}/data.csv'>data</a>, "
                  f"<a href='{rel(summary)}'>summary</a></p></figcaption></figure>")
+    if extras:
+        H.append("<h2>Robustness and calibration</h2>")
+    for png, caption, data in extras:  # (figure, caption, the data file it draws)
+        H.append(f"<figure><a href='{rel(png)[:-4]}.pdf'><img src='{rel(png)}' alt='{esc(caption)}'></a>"
+                 f"<figcaption>{esc(caption)} (<a href='{rel(data)}'>data</a>)</figcaption></figure>")
     H.append("</body></html>")
     return "\n".join(H)

@@ -64,13 +64,14 @@ def evaluate_point(cfg, study, point, derived_mod):
             curve = {"eps2": [q["eps2"] for q in path], "sigma_d": [q["sigma_d"] for q in path]}
     else:
         dmax = study["dmax_over_delta_b"] * (cf.Delta_b or 1e-5)
-        rot = cfg["solver"]["rotations"]
+        sol = cfg["solver"]
+        how = {"rotations": sol["rotations"], "broken_tension": choices["broken_contact_tension"],
+               "breakage_release": sol["breakage_release"], "release_substeps": sol["release_substeps"]}
         try:
             if study["route"] == "events":
-                path = solve_events(p, dmax=dmax, rotations=rot, broken_tension=choices["broken_contact_tension"])
+                path = solve_events(p, dmax=dmax, **how)
             else:
-                path = solve(p, dmax=dmax, steps=study["steps"], rotations=rot,
-                             broken_tension=choices["broken_contact_tension"])
+                path = solve(p, dmax=dmax, steps=study["steps"], **how)
         except NumericalError as exc:  # reported as such in the point's status, the sweep goes on
             row.update({"status": f"numerical trouble: {exc}", "Delta_b": None, "F_b": None, "F_after": None,
                         "criterion": None, "theta_b": None, "rel_drop": None, "criterion_code": -1})
