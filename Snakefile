@@ -38,7 +38,7 @@ rule all:
         rules.stress_test.output,
         expand("results/studies/{study}/figure.pdf", study=STUDIES),
         rules.captions.output,
-        rules.robustness_merge.output,
+        ROBUSTNESS_FIGURE,
         expand("results/fits/{fit}/fit.json", fit=FITS),
         rules.site.output,
         "results/manifest.json",  # last: hashes everything above (workflow/rules/manifest.smk)

@@ -165,8 +165,14 @@ def study_config(wildcards):
     """What a study's jobs read: its entry, the model, its base set; the solver where its route is
     not the closed form (its rotations), Sec. 3 where it draws stress-strain curves."""
     st = config["studies"][wildcards.study]
-    extra = (("solver.rotations",) if st["route"] != "closed" else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
+    extra = (("solver.rotations", "solver.breakage_release", "solver.release_substeps") if st["route"] != "closed"
+             else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
     return job_config(*MODEL, f"studies.{wildcards.study}", *extra, sets=[st["base"]])
+
+
+#: the robustness study in the default build and the errata report (config robustness.in_report), or not
+ROBUSTNESS_REPORT = (["results/robustness/robustness.json"] if config["robustness"]["in_report"] else [])
+ROBUSTNESS_FIGURE = (["results/robustness/robustness.png"] if config["robustness"]["in_report"] else [])
 
 
 def robustness_chunks(wildcards):

@@ -76,7 +76,7 @@ rule errata_report:
         work_precision="results/benchmarks/work_precision.json",
         work_precision_png="results/benchmarks/work_precision.png",
         stress_test="results/benchmarks/stress_test.json",
-        robustness="results/robustness/robustness.json",
+        robustness=ROBUSTNESS_REPORT,
         code=code("errata_report.py"),
     output:
         json="results/errata/errata.json",

@@ -17,6 +17,8 @@ rule fig5_data:
             *MODEL,
             "figures.fig5",
             "solver.rotations",
+            "solver.breakage_release",
+            "solver.release_substeps",
             sets=[config["figures"]["fig5"]["parameter_set"]],
         ),
     script:
@@ -67,6 +69,8 @@ rule sec3_data:
             f"figures.{wildcards.fig}",
             "solver.rotations",
             "solver.dmax_over_delta_b",
+            "solver.breakage_release",
+            "solver.release_substeps",
             "sec3",
             sets=config["figures"][wildcards.fig]["parameter_sets"],
         ),

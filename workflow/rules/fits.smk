@@ -9,6 +9,8 @@ rule fit:
         png="results/fits/{fit}/fit.png",
     log:
         "results/logs/fits/{fit}.log",
+    benchmark:
+        "results/benchmarks/rules/fits/{fit}.tsv"
     conda:
         "../envs/grainbreak.yaml"
     params:

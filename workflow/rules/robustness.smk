@@ -9,6 +9,8 @@ rule robustness_chunk:
         "results/robustness/chunks/{chunk}.json",
     log:
         "results/logs/robustness/chunk_{chunk}.log",
+    benchmark:
+        "results/benchmarks/rules/robustness/chunk_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
     conda:
@@ -22,6 +24,7 @@ rule robustness_chunk:
             *FIGURES,
             "sec3",
             "solver",
+            "claims",
             *ROBUSTNESS_SAMPLE,
             sets=figure_sets(config),
         ),
@@ -44,6 +47,8 @@ rule robustness_merge:
         png="results/robustness/robustness.png",
     log:
         "results/logs/robustness/merge.log",
+    benchmark:
+        "results/benchmarks/rules/robustness/merge.tsv"
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -51,7 +56,13 @@ rule robustness_merge:
         runtime=60,
     params:
         config=job_config(
-            *MODEL, *FIGURES, "sec3", "solver", "robustness", sets=figure_sets(config)
+            *MODEL, *FIGURES, "sec3", "solver", "claims", "robustness", sets=figure_sets(config)
         ),
     script:
         "../scripts/robustness_merge.py"
+
+
+rule robustness:
+    """Target: the robustness study alone (results/robustness/), whether or not the default build has it."""
+    input:
+        rules.robustness_merge.output,

@@ -10,7 +10,7 @@ rule site:
         captions=[CAPTIONS[f] for f in ("fig5", "fig6", "fig7")],
         study_captions="results/captions/studies.json",
         notebook="results/notebook/notebook.html",
-        robustness="results/robustness/robustness.png",
+        robustness=ROBUSTNESS_FIGURE,
         fits=expand("results/fits/{fit}/fit.png", fit=FITS),
         code=code("site.py"),
     output:

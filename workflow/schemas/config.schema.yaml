@@ -469,6 +469,12 @@ $defs:
     description: 'results/robustness/: every verdict of the errata report over the box of what the paper leaves
       open.'
     properties:
+      in_report:
+        default: false
+        description: 'build the study with the default target and show its table in the errata report (about 0.15
+          s of CPU per point; off: `snakemake -j2 robustness` builds it alone)'
+        title: In Report
+        type: boolean
       n:
         default: 2048
         description: 'points of the space-filling sample (Sobol: a power of 2 keeps its balance)'

@@ -25,7 +25,8 @@ sec3_figs = {f: json.load(open(getattr(snakemake.input, f))) for f in ("fig6", "
 bench = {"work_precision": json.load(open(snakemake.input.work_precision)),
          "stress_test": json.load(open(snakemake.input.stress_test))}
 rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json.load(open(snakemake.input.fig5)),
-                   checks["equations_latex"], sec3_figs, bench, json.load(open(snakemake.input.robustness)))
+                   checks["equations_latex"], sec3_figs, bench,
+                   json.load(open(snakemake.input.robustness[0])) if snakemake.input.robustness else None)
 write_json(snakemake.output.json, rep)
 write_text(snakemake.output.md, to_markdown(rep))
 write_text(snakemake.output.html, to_html(rep))

@@ -15,6 +15,7 @@ from grainbreak.outputs.figdata import fig5_data
 fig = cfg["figures"]["fig5"]
 data = fig5_data(load_module(snakemake.input.derived), load_module(snakemake.input.printed),
                  resolve(cfg, fig["parameter_set"]), resolve_choices(cfg), fig["delta_max_over_delta_b"],
-                 rotations=cfg["solver"]["rotations"])
+                 rotations=cfg["solver"]["rotations"], breakage_release=cfg["solver"]["breakage_release"],
+                 release_substeps=cfg["solver"]["release_substeps"])
 write_json(snakemake.output[0], data)
 finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -4,7 +4,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -27,3 +27,4 @@ out.pop("wall_time_s")  # timings live in timing files only
 out["curve_file"] = snakemake.input.curve
 write_json(snakemake.output.json, out, default=float)
 plot_fit(out, snakemake.output.pdf, snakemake.output.png)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -20,3 +20,4 @@ derived, printed = load_module(snakemake.input.derived), load_module(snakemake.i
 points = robustness.chunk(robustness.sample(rob), int(snakemake.wildcards.chunk), rob["chunks"])
 rows = [robustness.evaluate_point(cfg, p, claims, derived, printed) for p in points]
 write_json(snakemake.output[0], {"rows": rows})
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

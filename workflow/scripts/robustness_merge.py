@@ -3,7 +3,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
-from grainbreak.core.jobs import start
+from grainbreak.core.jobs import finish, start
 
 cfg = start(snakemake)  # the rule's log, its part of the config
 
@@ -37,3 +37,4 @@ write_json(snakemake.output.json, {
 fields = [d for d, _ in dims] + ["status"] + sorted({k for r in rows for k in r} - {d for d, _ in dims} - {"status"})
 write_csv(snakemake.output.csv, rows, fields)
 plot_robustness(summary, [d for d, _ in dims], snakemake.output.pdf, snakemake.output.png)
+finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

@@ -16,9 +16,9 @@ from grainbreak.outputs.site import site_html
 studies = {os.path.basename(os.path.dirname(png)): (png, summ)
            for png, summ in zip(snakemake.input.study_png, snakemake.input.study_summary)}
 captions = {os.path.splitext(os.path.basename(p))[0]: open(p).read() for p in snakemake.input.captions}
-extras = [(snakemake.input.robustness, "Every verdict of the errata report over the box of what the paper leaves "
-            "open: shares of the box, first-order indices, the Fig. 5 numbers (results/robustness/).",
-            snakemake.input.robustness[:-4] + ".json")]
+extras = [(png, "Every verdict of the errata report over the box of what the paper leaves open: shares of the "
+            "box, first-order indices, the Fig. 5 numbers (results/robustness/).", png[:-4] + ".json")
+          for png in snakemake.input.robustness]
 extras += [(png, f"Curve fit {os.path.basename(os.path.dirname(png))}: data, fitted event path, residuals "
             "(config fits, grainbreak fit).", png[:-4] + ".json") for png in snakemake.input.fits]
 page = site_html("results", snakemake.input.figures, studies, notebook=snakemake.input.get("notebook"),

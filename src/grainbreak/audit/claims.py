@@ -12,8 +12,6 @@ of Sec. 3 (READINGS); where a verdict holds by construction of the method ((42)-
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
 from ..core.errors import TranscriptionError
@@ -50,8 +48,8 @@ _SEEN = {}
 
 
 def _at_breakage(mod, p, choices, sec3):
-    key = (id(mod), json.dumps({k: v for k, v in p.items() if not k.startswith("_")}, sort_keys=True, default=str),
-           json.dumps(choices, sort_keys=True, default=str), json.dumps(sec3, sort_keys=True, default=str))
+    key = (id(mod), tuple(sorted((k, v) for k, v in p.items() if not k.startswith("_"))),
+           tuple(sorted(choices.items())), tuple(sorted(sec3.items())))
     if key not in _SEEN:
         _SEEN[key] = _breakage_quantities(mod, p, choices, sec3)
     return _SEEN[key]
@@ -200,7 +198,7 @@ def _common(sets, which):
     return vals[0]
 
 
-def evaluate_claims(claims, derived_mod, printed_mod, config):
+def evaluate_claims(claims, derived_mod, printed_mod, config, readings=True):
     """Every claim of paper/claims.yaml at the parameter sets of config `figures` (Fig. 5, the alpha
     pair of Fig. 6, the beta pair of Fig. 7) and over sweeps of alpha (at Fig. 6's beta and k2s) and of
     beta (at Fig. 7's alpha and k2s); stresses along the paper's route through Sec. 3 (config sec3)."""
@@ -304,8 +302,9 @@ def evaluate_claims(claims, derived_mod, printed_mod, config):
                 v2, l2, e2 = _trend_claim(mods, base, which, "contraction_alt", sign, fixed, k2s, pair_sets)
                 lines += [f"other reading of (44) (eps1 of the other sign): {x}" for x in l2]
                 ent["verdict_other_reading_of_44"], ent["effect_other_reading_of_44"] = v2, e2
-            ent["readings"], lr = _readings(mods, base, group, which, key, sign, fixed, k2s, pair_sets)
-            lines += lr
+            if readings:  # the claim under the other readings of Sec. 3 (the robustness study varies them itself)
+                ent["readings"], lr = _readings(mods, base, group, which, key, sign, fixed, k2s, pair_sets)
+                lines += lr
             if t == "alpha_drop":
                 rel = _pairs(derived_mod, base, pair_sets, "F_after_over_F_b")
                 dev = _by_construction(derived_mod, base, fixed, k2s)

@@ -136,7 +136,7 @@ def classify(note):
 def _claims(point_cfg, claims, derived, printed):
     out = {}
     literal = point_cfg["sec3"]["eps1_sign"] == "literal"
-    for ent in evaluate_claims(claims, derived, printed, point_cfg):
+    for ent in evaluate_claims(claims, derived, printed, point_cfg, readings=False):
         v = ent["verdict"]
         if not literal and ent.get("verdict_other_reading_of_44"):
             v = ent["verdict_other_reading_of_44"]
@@ -163,7 +163,7 @@ def _fig5(c, derived, printed, choices):
         d_, p_ = out[f"{k}|derived"], out[f"{k}|printed"]
         out[f"printed_vs_derived_pct|{k}"] = None if d_ in (None, 0) or p_ is None else 100 * (p_ / d_ - 1)
     sol = c["solver"]
-    ev = solve_events(p, dmax=1.6 * db, rotations=sol["rotations"], broken_tension=choices["broken_contact_tension"],
+    ev = solve_events(p, dmax=sol["dmax_over_delta_b"] * db, rotations=sol["rotations"], broken_tension=choices["broken_contact_tension"],
                       breakage_release=sol["breakage_release"], release_substeps=sol["release_substeps"])
     b = ev.breakage or {}
     for k in ("Delta_b", "F_b", "F_after"):

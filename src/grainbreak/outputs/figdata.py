@@ -61,9 +61,10 @@ def _breakage(b):
     return b and {k: (float(b[k]) if k in QUANTITIES else b[k]) for k in ("criterion", "contact", *QUANTITIES)}
 
 
-def fig5_data(derived_mod, printed_mod, p, choices, delta_max_over_delta_b, rotations="free"):
+def fig5_data(derived_mod, printed_mod, p, choices, delta_max_over_delta_b, rotations="free",
+              breakage_release="instantaneous", release_substeps=100):
     """Fig. 5's curves: the closed form (derived and printed equations) and the exact event-driven
-    path (rotations, choices['broken_contact_tension']) to delta_max = delta_max_over_delta_b x the
+    path (rotations, choices['broken_contact_tension'], the release at breakage) to delta_max = delta_max_over_delta_b x the
     largest breakage displacement of the three."""
     out = {"parameters": p, "choices": choices, "note": NOT_AVAILABLE, "sets": {}}
     for label, mod in (("derived", derived_mod), ("printed", printed_mod)):
@@ -71,7 +72,8 @@ def fig5_data(derived_mod, printed_mod, p, choices, delta_max_over_delta_b, rota
         out["sets"][label] = {"result": res.to_dict(), "points": curve_points(res)}
     dbs = [s["result"]["Delta_b"] for s in out["sets"].values() if s["result"]["Delta_b"]]
     reach = delta_max_over_delta_b * max(dbs) if dbs else None
-    kw = dict(rotations=rotations, broken_tension=choices["broken_contact_tension"])
+    kw = dict(rotations=rotations, broken_tension=choices["broken_contact_tension"],
+              breakage_release=breakage_release, release_substeps=release_substeps)
     path = solve_events(p, dmax=reach or 1e-5, **kw)
     if path.breakage and path.breakage["Delta_b"] * delta_max_over_delta_b > (reach or 0):
         reach = delta_max_over_delta_b * path.breakage["Delta_b"]
@@ -111,7 +113,7 @@ def sec3_data(cfg, fig, derived_mod, printed_mod):
     parameter_sets, figures, solver (rotations, dmax_over_delta_b), sec3.  Each route gives its points
     and break_index, the positions of the points just before and just after breakage."""
     sec3 = cfg["sec3"]
-    sol = {k: cfg["solver"][k] for k in ("rotations", "dmax_over_delta_b")}
+    sol = {k: cfg["solver"][k] for k in ("rotations", "dmax_over_delta_b", "breakage_release", "release_substeps")}
     choices = resolve_choices(cfg)
     out = {"figure": fig, "sec3": sec3, "solver": dict(sol, route="events", segment_points=SEGMENT_POINTS),
            "choices": choices, "sets": {},

@@ -70,12 +70,20 @@ def _intro(r):
                         cmd=r["command"])
 
 
+#: the section's text when the study is not part of the build
+NOT_BUILT = ("Not part of this build (config robustness.in_report: false): the study evaluates every verdict at "
+             "each point of a 2048-point sample, about 0.15 s of CPU per point. `snakemake -j2 robustness` builds "
+             "results/robustness/ alone; with robustness.in_report: true the default build makes it and this report "
+             "carries its table.")
+HEADING = "Robustness of every verdict over what the paper leaves open"
+
+
 def robustness_md(rep):
     r = rep.get("robustness")
     if not r:
-        return []
+        return ["", f"## {HEADING}", "", NOT_BUILT]
     esc = lambda s: str(s).replace("|", "\\|")  # noqa: E731
-    L = ["", "## Robustness of every verdict over what the paper leaves open", "", _intro(r), "",
+    L = ["", f"## {HEADING}", "", _intro(r), "",
          "| kind | verdict | ours | over the box | deciding unknowns | in words |", "|---|---|---|---|---|---|"]
     L += [f"| {x['kind']} | {esc(x['label'])} | {esc(x['ours'])} | {esc(x['over_box'])} | {esc(x['deciding'])} | "
           f"{esc(x['sentence'])} |" for x in r["rows"]]
@@ -84,10 +92,10 @@ def robustness_md(rep):
 
 def robustness_html(rep):
     r = rep.get("robustness")
-    if not r:
-        return []
     esc = html.escape
-    H = ["<h2>Robustness of every verdict over what the paper leaves open</h2>", f"<p>{esc(_intro(r))}</p>",
+    if not r:
+        return [f"<h2>{HEADING}</h2>", f"<p>{esc(NOT_BUILT)}</p>"]
+    H = [f"<h2>{HEADING}</h2>", f"<p>{esc(_intro(r))}</p>",
          "<table><tr><th>kind</th><th>verdict</th><th>ours</th><th>over the box</th><th>deciding unknowns</th>"
          "<th>in words</th></tr>"]
     H += [f"<tr><td>{esc(x['kind'])}</td><td>{esc(x['label'])}</td><td>{esc(x['ours'])}</td><td>{esc(x['over_box'])}"
