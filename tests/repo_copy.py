@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from grainbreak.core.slurm import no_cluster_env
+
 REPO = Path(__file__).resolve().parent.parent
 
 
@@ -41,10 +43,13 @@ def clone_build(src: Path, dest: Path) -> Path:
 
 def env_for(cwd: Path, extra=None) -> dict:
     """The environment of a process run in the copy: the copy's own src/ first on PYTHONPATH, no
-    GRAINBREAK_CONFIG or GRAINBREAK_TRACE, and a private cache for the CLI's generated code."""
+    GRAINBREAK_CONFIG or GRAINBREAK_TRACE, and a private cache for the CLI's generated code.  Where
+    SLURM is installed but unconfigured, SLURM_CONF names a cluster that refuses at once (the test of
+    the SLURM profile sets its own)."""
     env = dict(os.environ)
     env.pop("GRAINBREAK_CONFIG", None)
     env.pop("GRAINBREAK_TRACE", None)
+    env.update(no_cluster_env(str(Path(cwd) / ".cache"), env))  # grainbreak.core.slurm
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "src"), env.get("PYTHONPATH")]))
     env["XDG_CACHE_HOME"] = str(cwd / ".cache")
     env.update(extra or {})

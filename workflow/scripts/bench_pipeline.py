@@ -36,6 +36,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "src"))
+
+from grainbreak.core.slurm import no_cluster_env  # noqa: E402
 TARGETS = {"cold_build_s": 15.0, "noop_s": 1.0, "edit_equation_report_s": 3.0}
 EQUATION = "paper/equations/eq30.yaml"
 #: the two edits of EQUATION: a note (the issue's example; not part of the check) and a formula (a
@@ -194,6 +197,9 @@ def main():
     ap.add_argument("--out", default=str(ROOT / "results/benchmarks/pipeline.json"))
     ap.add_argument("--repeat", type=int, default=2, help="fresh copies to measure (default 2)")
     args = ap.parse_args()
+    # SLURM installed but unconfigured: every snakemake command would wait ~9 s (grainbreak.core.slurm)
+    slurm = no_cluster_env(tempfile.mkdtemp(prefix="grainbreak-slurm-"))
+    os.environ.update(slurm)
     reps = []
     for k in range(args.repeat):
         with tempfile.TemporaryDirectory() as tmp:
@@ -225,6 +231,8 @@ def main():
                       set(last["edit_fig6_script"]["jobs"]) == {"fig6", "notebook", "site", "manifest"}},
         "load_average_before": [r["load_before"] for r in reps],
         "cores": os.cpu_count(), "python": sys.version.split()[0],
+        "slurm_conf": ("SLURM installed but unconfigured: SLURM_CONF set to a refusing cluster (grainbreak.core.slurm)"
+                       if slurm else "left as it is"),
     }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
