@@ -21,6 +21,7 @@ from .context import Context
 from .correction import search_correction
 from .edits import to_dicts
 from .entry import STATUSES, Entry
+from .latex_view import corrected_views, printed_latex
 from .numeric import N_POINTS, REL_TOL
 from .references import REFERENCES, reads
 
@@ -65,7 +66,8 @@ def check_item(eq, item, ctx) -> Entry:
     printed_txt = (f"{raw['lhs']} = " if raw.get("lhs") is not None else "") + str(raw.get("rhs", raw.get("expr")))
     base = dict(id=eq.id, item=item.item, printed=printed_txt, printed_latex="", corrected=None,
                 corrected_latex=None, dimension="", max_rel_diff=None, assumptions=[],
-                transcription_notes=list(eq.transcription_notes), note=item.note, method=[])
+                transcription_notes=list(eq.transcription_notes), note=item.note, method=[],
+                paper_latex=str(raw.get("latex", "")).strip())
     try:
         return _check(eq, item, ctx, base)
     except Exception as exc:  # noqa: BLE001  (a strange transcription is an entry, never a traceback)
@@ -81,9 +83,9 @@ def _check(eq, item, ctx, base) -> Entry:
     if zero_equation:
         printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
     names = ctx.latex_names
-    shown = item.rhs if item.rhs is not None else item.expr
-    base["printed_latex"] = (f"{sp.latex(item.lhs, symbol_names=names)} = " if item.lhs is not None else "") + \
-        sp.latex(shown, symbol_names=names)
+    tree = printed_tree(item, ctx, zero_equation)
+    # the printed tree in its own order of terms and factors (grainbreak.audit.latex_view)
+    base["printed_latex"] = printed_latex(item.lhs, tree, names, zero_equation)
     dim_text, dim_problem = dimension(item, ctx)
     base["dimension"] = dim_text
     if builder is None:
@@ -116,7 +118,7 @@ def _check(eq, item, ctx, base) -> Entry:
             ev_txt += f"; dimension: {dim_text}"
         return Entry(status=status, evidence=ev_txt, reference=exp.reference, **base)
     search_mode = "index-zero" if mode == "index-zero" else cmp_mode
-    found = search_correction(ec, item, ctx, eq.id, printed_tree(item, ctx, zero_equation), search_mode,
+    found = search_correction(ec, item, ctx, eq.id, tree, search_mode,
                               zero_plastic=exp.zero_plastic)
     ev_txt = f"differs from {exp.reference}"
     if d is not None:
@@ -137,8 +139,8 @@ def _check(eq, item, ctx, base) -> Entry:
         lhs = item.lhs if not zero_equation else None
         entry.corrected = (f"{sp.sstr(lhs)} = " if lhs is not None else "") + sp.sstr(corrected, order="none") + \
             (" = 0" if zero_equation else "")
-        entry.corrected_latex = (f"{sp.latex(lhs, symbol_names=names)} = " if lhs is not None else "") + \
-            sp.latex(corrected, symbol_names=names, order="none") + (" = 0" if zero_equation else "")
+        views = corrected_views(item.lhs, tree, corrected, names, zero_equation)
+        entry.corrected_latex, entry.corrected_latex_marked = views["corrected"], views["marked"]
         entry.evidence += (f"; smallest correction: {found.desc}; the corrected form agrees "
                            f"({'exactly' if ex2 else f'max rel. difference {d2:.1e}'})"
                            + ("" if not pr2 else "; index notation: " + "; ".join(pr2)))

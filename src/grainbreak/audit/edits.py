@@ -105,6 +105,16 @@ def _rebuild(node, args):
     return node.func(*args)
 
 
+def _rename(node, old, new):
+    """node with every occurrence of the symbol old replaced by new, sums and products kept as printed
+    (xreplace would re-evaluate them into sympy's order)."""
+    if node == old:
+        return new
+    if not node.args or old not in node.free_symbols:
+        return node
+    return _rebuild(node, [_rename(a, old, new) for a in node.args])
+
+
 def replace_at(expr, path, new):
     """expr with the node at path replaced by new (the rest as printed)."""
     if not path:
@@ -118,7 +128,11 @@ def _local(edit, node):
     op = edit.op
     if op == "negate_term":
         return sp.Mul(-1, node, evaluate=False)
-    if op == "multiply_term":
+    if op == "multiply_term":  # into the term's product, after its sign: -a b -> -f a b
+        if isinstance(node, sp.Mul):
+            args = list(node.args)
+            at = 1 if args[0] == -1 else 0
+            return sp.Mul(*args[:at], edit.arg("factor"), *args[at:], evaluate=False)
         return sp.Mul(edit.arg("factor"), node, evaluate=False)
     if op == "set_exponent":
         e = edit.arg("exponent")
@@ -134,7 +148,8 @@ def _local(edit, node):
         den = sp.Mul(*dens) if dens else sp.Integer(1)
         num = sp.Mul(*[a for a in arg.args if not (isinstance(a, sp.Pow) and a.args[1] == -1)],
                      evaluate=False) if dens else arg
-        new_arg = sp.Mul(sp.Add(num, edit.arg("term"), evaluate=False), sp.Pow(den, -1, evaluate=False),
+        terms = list(num.args) if isinstance(num, sp.Add) else [num]  # the term joins the sum under the root
+        new_arg = sp.Mul(sp.Add(*terms, edit.arg("term"), evaluate=False), sp.Pow(den, -1, evaluate=False),
                          evaluate=False)
         return sp.Pow(new_arg, sp.Rational(1, 2), evaluate=False)
     raise ValueError(f"unknown edit op {op!r}")
@@ -181,7 +196,7 @@ def apply_edits(tree, edits):
     out = walk(tree, ())
     for e in edits:
         if e.op == "rename_index":
-            out = out.xreplace({sp.Symbol(e.arg("from"), integer=True): sp.Symbol(e.arg("to"), integer=True)})
+            out = _rename(out, sp.Symbol(e.arg("from"), integer=True), sp.Symbol(e.arg("to"), integer=True))
         elif e.op == "multiply":
             out = sp.Mul(e.arg("factor"), out)
         elif e.op == "add_term":

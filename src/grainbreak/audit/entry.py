@@ -30,6 +30,11 @@ class Entry:
     transcription_notes: list
     note: str = ""
     correction: str | None = None
+    #: the corrected form with the change marked (\color, \cancel: grainbreak.audit.latex_view)
+    corrected_latex_marked: str | None = None
+    #: the item in the paper's own LaTeX, where it is printed apart from its equation's display (the
+    #: item's `latex:` in paper/equations/; else the equation's `latex:` shows it)
+    paper_latex: str = ""
     #: the correction as edits of the printed tree (grainbreak.audit.edits: ops, paths, sstr arguments)
     edits: list | None = None
     changes_figure: list = field(default_factory=list)

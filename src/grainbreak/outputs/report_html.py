@@ -7,12 +7,13 @@ from __future__ import annotations
 import html
 
 from .report import TIMING_FILES, TIMING_NOTE, bench_parts, impact_text, num, verdict_text
+from .corrigendum import ORDER, anchor, corrigendum_html, filter_controls, filter_css
 from .report_extra import release_html, robustness_html
 
 __all__ = ["to_html", "mathml", "CSS"]
 
 
-def mathml(tex: str) -> str:
+def mathml(tex: str, display: str = "inline") -> str:
     if not tex:
         return ""
     try:
@@ -20,7 +21,7 @@ def mathml(tex: str) -> str:
 
         clean = (tex.replace("\\left.", "").replace("\\right\\}", "").replace("\\right.", "")
                  .replace("&=", "=").replace("&", "").replace("\\quad", " "))
-        return convert(clean.strip().rstrip(",").rstrip("."))
+        return convert(clean.strip().rstrip(",").rstrip("."), display=display)
     except Exception:  # noqa: BLE001  (an unsupported construct: show the source)
         return f"<code>{html.escape(tex)}</code>"
 
@@ -32,6 +33,13 @@ td{overflow-wrap:anywhere}td math{display:block;overflow-x:auto;overflow-y:hidde
 vertical-align:top;font-size:.9em}th{background:#f3f3f3}code{font-size:.85em;word-break:break-all}
 .typo,.inconsistent,.unit,.missing,.duplicate{background:#fde2e2}.ambiguous{background:#fff4d6}
 .consistent{background:#e6f4e6}.unverifiable{background:#eee}math{font-size:1.05em}
+section.erratum{border:1px solid #ccc;border-left:.4em solid #c33;margin:1em 0;padding:.2em 1em;background:#fff}
+section.erratum.ambiguous{border-left-color:#d9a400}section.erratum.unverifiable{border-left-color:#999}
+section.erratum dt{font-weight:600;margin-top:.5em}section.erratum dd{margin:.2em 0 .2em 1em;overflow-x:auto}
+section.erratum dd math{display:block;overflow-x:auto;max-width:100%;text-align:left}.evidence{font-size:.85em;color:#444}
+section.erratum dd math mfrac>*,section.erratum dd math msqrt>*{math-style:normal}
+menclose{text-decoration:line-through;text-decoration-thickness:.12em}
+.toc{columns:3;font-size:.9em}.toc span{padding:0 .3em;font-size:.85em}.mark{color:#b00000}
 """
 
 
@@ -56,13 +64,40 @@ def bench_html(b):
     return H
 
 
+def entries_table(rep) -> list:
+    """Every entry, in equation order, one row each (class 'row' and its status: the filter's target)."""
+    esc = html.escape
+    H = ["<table class='entries'><colgroup><col style='width:4em'>"
+         "<col style='width:8em'><col style='width:7em'><col style='width:28%'><col style='width:18%'>"
+         "<col style='width:26%'><col style='width:14%'></colgroup><tr><th>eq.</th><th>item</th><th>status</th>"
+         "<th>transcription</th><th>corrected</th><th>evidence</th><th>impact</th></tr>"]
+    for e in rep["entries"]:
+        printed = mathml(e.get("printed_latex")) if e.get("printed_latex") else f"<code>{esc(e['printed'])}</code>"
+        corr = mathml(e.get("corrected_latex_marked") or e.get("corrected_latex")) if e.get("corrected_latex") else (
+            f"<code>{esc(e['corrected'])}</code>" if e.get("corrected") else "")
+        eq = (f"<a href='#{esc(anchor(e))}'>({esc(e['id'])})</a>" if e["status"] in ORDER else f"({esc(e['id'])})")
+        H.append(f"<tr class='row {e['status']}'><td>{eq}</td><td>{esc(e['item'])}</td><td>{e['status']}</td>"
+                 f"<td>{printed}</td><td>{corr}</td><td>{esc(e['evidence'])}</td><td>{esc(impact_text(e))}</td></tr>")
+    H.append("</table>")
+    return H
+
+
 def to_html(rep: dict) -> str:
     s = rep["summary"]
     esc = html.escape
+    shown = [k for k, v in s["counts"].items() if v]
     H = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
-         f"<title>Errata: {esc(rep['paper'])}</title><style>{CSS}</style></head><body>",
+         f"<title>Errata: {esc(rep['paper'])}</title><style>{CSS}{filter_css(shown)}</style></head><body>",
          f"<h1>Errata report</h1><p>{esc(rep['paper'])}. Built by the grainbreak pipeline; equations rendered "
-         "as MathML (no network needed).</p><h2>Summary</h2><table><tr><th>status</th><th>entries</th></tr>"]
+         f"as MathML (no network needed). {s['entries']} entries over {s['equations_covered']} of the 57 "
+         "equations: " + ", ".join(f"{v} {k}" for k, v in s["counts"].items() if v) +
+         ". <a href='#corrigendum'>Corrigendum</a> · <a href='#entries'>all entries</a> · "
+         "<a href='#summary'>summary and Fig. 5</a> · <a href='#claims'>claims</a></p>"]
+    H += corrigendum_html(rep, mathml, impact_text)
+    H.append("<h2 id='entries'>All entries</h2>" + filter_controls(shown))
+    H += entries_table(rep)
+    H.append("</div>")  # the filterable block
+    H.append("<h2 id='summary'>Summary</h2><table><tr><th>status</th><th>entries</th></tr>")
     H += [f"<tr class='{k}'><td>{k}</td><td>{v}</td></tr>" for k, v in s["counts"].items()]
     H.append(f"</table><p>{s['entries']} entries; equations covered: {s['equations_covered']} of 57.</p>")
     H.append("<h3>Errata that change a figure</h3><ul>")
@@ -74,16 +109,6 @@ def to_html(rep: dict) -> str:
         r = rep["fig5"][q]
         H.append(f"<tr><td>{q}</td><td>{num(r['derived'], '{:.6g}')}</td><td>{num(r['printed'], '{:.6g}')}</td>"
                  f"<td>{num(r['printed_vs_derived_percent'], '{:+.2f} %')}</td></tr>")
-    H.append("</table><h2>Entries</h2><table class='entries'><colgroup><col style='width:4em'>"
-             "<col style='width:8em'><col style='width:7em'><col style='width:28%'><col style='width:18%'>"
-             "<col style='width:26%'><col style='width:14%'></colgroup><tr><th>eq.</th><th>item</th><th>status</th><th>as printed</th>"
-             "<th>corrected</th><th>evidence</th><th>impact</th></tr>")
-    for e in rep["entries"]:
-        printed = mathml(e.get("printed_latex")) if e.get("printed_latex") else f"<code>{esc(e['printed'])}</code>"
-        corr = mathml(e["corrected_latex"]) if e.get("corrected_latex") else (
-            f"<code>{esc(e['corrected'])}</code>" if e.get("corrected") else "")
-        H.append(f"<tr class='{e['status']}'><td>({esc(e['id'])})</td><td>{esc(e['item'])}</td><td>{e['status']}</td>"
-                 f"<td>{printed}</td><td>{corr}</td><td>{esc(e['evidence'])}</td><td>{esc(impact_text(e))}</td></tr>")
     H.append("</table><h2>Equations as printed</h2><table><tr><th>eq.</th><th>rendered</th></tr>")
     for eid, tex in sorted(rep["equations_latex"].items(), key=lambda kv: int(kv[0])):
         H.append(f"<tr><td>({eid})</td><td>{mathml(tex)}</td></tr>")
@@ -97,7 +122,7 @@ def to_html(rep: dict) -> str:
     H.append("</table>")
     H += release_html(rep)
     H += bench_html(rep.get("benchmarks") or {})
-    H.append("<h2>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
+    H.append("<h2 id='claims'>Claims</h2><table><tr><th>id</th><th>claim</th><th>verdict</th><th>evidence</th></tr>")
     for c in rep["claims"]:
         v = verdict_text(c)
         H.append(f"<tr><td>{esc(c['id'])}</td><td>{esc(c['printed'])}<br><i>{esc(c['reading'])}</i></td>"

@@ -6,6 +6,7 @@ import json
 
 from .report import (ERRATA, STATUSES, TIMING_FILES, TIMING_NOTE, bench_parts, impact_text, md_escape,
                      num, sci, verdict_text)
+from .corrigendum import corrigendum_md
 from .report_extra import release_md, robustness_md
 
 __all__ = ["to_markdown"]
@@ -34,7 +35,9 @@ def to_markdown(rep: dict) -> str:
     s = rep["summary"]
     L = [f"# Errata report: {rep['paper']}", "",
          "Built by the grainbreak pipeline from the transcription in `paper/`, the derivation and the figure data. "
-         "Statuses: " + ", ".join(STATUSES) + ".", "", "## Summary", "",
+         "Statuses: " + ", ".join(STATUSES) + "."]
+    L += corrigendum_md(rep, impact_text, md_escape)
+    L += ["## Summary", "",
          "| status | entries |", "|---|---|"]
     L += [f"| {k} | {v} |" for k, v in s["counts"].items()]
     L += ["", f"{s['entries']} entries; equations (1)-(57) covered: {s['equations_covered']} of 57"

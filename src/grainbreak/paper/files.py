@@ -29,7 +29,7 @@ EQUATIONS = 57
 #: the equations the printed closed forms are built from (grainbreak.paper.printed; the DAG depends on
 #: these files and nothing else)
 PRINTED_USED = ("34", "35", "36", "37", "41", "43")
-ITEM_KEYS = ("item", "lhs", "rhs", "expr", "condition", "free", "note")
+ITEM_KEYS = ("item", "lhs", "rhs", "expr", "condition", "free", "note", "latex")
 
 
 def read_paper_yaml(path):
@@ -108,7 +108,7 @@ def read_equation(path, names, parse_fn) -> Equation:
         unknown = set(raw) - set(ITEM_KEYS)
         if unknown:
             raise TranscriptionError(f"{where}: equation ({eid}) item {raw['item']!r}: unknown key(s) "
-                                     f"{sorted(unknown)}; allowed: item lhs rhs expr condition free note")
+                                     f"{sorted(unknown)}; allowed: " + " ".join(ITEM_KEYS))
         it = Item(eid, str(raw["item"]), free=tuple(raw.get("free") or ()), note=str(raw.get("note", "")), raw=raw)
         idx = it.index_notation
         for key in ("lhs", "rhs", "expr", "condition"):
