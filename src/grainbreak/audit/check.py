@@ -83,7 +83,10 @@ def _check(eq, item, ctx, base) -> Entry:
     if zero_equation:
         printed_expr = sp.Add(item.lhs, sp.Mul(-1, item.rhs, evaluate=False), evaluate=False)
     names = ctx.latex_names
-    tree = printed_tree(item, ctx, zero_equation)
+    try:
+        tree = printed_tree(item, ctx, zero_equation)
+    except Exception:  # noqa: BLE001  (an item built past the parser: its parsed form is all there is)
+        tree = printed_expr
     # the printed tree in its own order of terms and factors (grainbreak.audit.latex_view)
     base["printed_latex"] = printed_latex(item.lhs, tree, names, zero_equation)
     dim_text, dim_problem = dimension(item, ctx)
