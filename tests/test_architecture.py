@@ -206,3 +206,15 @@ def test_public_objects_are_documented():
             if (inspect.isfunction(obj) or inspect.isclass(obj)) and obj.__module__ == name and not obj.__doc__:
                 missing.append(f"{name}.{attr}")
     assert len(missing) <= 66, missing  # a ratchet: lower it as docstrings are written
+
+
+def test_the_workflow_is_snakefmt_formatted_and_lint_clean(tmp_path):
+    """The Snakemake workflow template's style: `snakefmt --check` and `snakemake --lint` both pass."""
+    from repo_copy import env_for
+
+    fmt = subprocess.run([sys.executable, "-m", "snakefmt", "--check", "Snakefile", "workflow/rules/"], cwd=REPO,
+                         capture_output=True, text=True)
+    assert fmt.returncode == 0, fmt.stderr[-3000:]
+    lint = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=REPO, capture_output=True, text=True,
+                          env=env_for(REPO, {"XDG_CACHE_HOME": str(tmp_path)}))
+    assert lint.returncode == 0 and "good condition" in lint.stdout + lint.stderr, (lint.stdout + lint.stderr)[-3000:]

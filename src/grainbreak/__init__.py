@@ -8,12 +8,13 @@ contract in pyproject.toml, run by tests/test_architecture.py):
     config     the configuration: schema (typed models; the JSON schema is generated from them),
                validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, robustness_plot, fit_plot, mpl (figure data and drawing);
-               report, report_md, report_html, report_extra (the errata report), site
+               report, report_md, report_html, report_extra, corrigendum (the errata report), site
                (results/report.html), offline (MathML at build time, the scan for external loads),
                captions (every caption in words, for Snakemake's report and the page), studies
                (parameter studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
-               (the equation check), incremental (per-item cache); conventions, parameters, sec3,
+               (the equation check), incremental (per-item cache), latex_view (printed and corrected
+               LaTeX, the change marked); conventions, parameters, sec3,
                impact, claims, claims_file, release; mechanics, micropolar, mechanics_impact (the
                breakage step and Sec. 3 as mechanics); robustness, robustness_summary (every
                verdict over the unknowns); entry
@@ -32,7 +33,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
                table, Sec. 4 rules), choices, sweeps, route (the paper's route as disc states),
                homogenization (Sec. 3)                                     [never imports sympy]
-    core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy, memo
+    core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy, memo, slurm (a
+               SLURM that does not answer)
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
 subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the

@@ -45,12 +45,16 @@ try:
     for f in CLI_CONFIG_FILES:
         with open(f, encoding="utf-8", errors="replace") as fh:
             if "__use_yte__" in fh.read():
-                raise ConfigError(f"{f}: __use_yte__: YTE templates are not accepted (a config file is data: "
-                                  "YAML mappings of numbers and names only)")
+                raise ConfigError(
+                    f"{f}: __use_yte__: YTE templates are not accepted (a config file is data: "
+                    "YAML mappings of numbers and names only)"
+                )
     _raw = read_yaml(CONFIG_FILE, ConfigError)
     if not isinstance(_raw, dict):
         raise ConfigError(f"{CONFIG_FILE}: top level must be a mapping")
-    update_config(_raw, dict(config))  # --configfile / --config values win, as with `configfile:`
+    update_config(
+        _raw, dict(config)
+    )  # --configfile / --config values win, as with `configfile:`
     # The validation is a function of the merged config and of the code: memoized under their hash
     # (grainbreak.core.memo, in .snakemake/grainbreak/), so that a no-op run does not import the
     # validator; any edit of the config or of src/ validates again.
@@ -85,7 +89,8 @@ if workflow.is_main_process:
 def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
     directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
-    Memoized under the hash of src/ and of the script (reading the imports parses every module)."""
+    Memoized under the hash of src/ and of the script (reading the imports parses every module).
+    """
     path = os.path.join(workflow.basedir, "workflow", "scripts", script)
     key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
     files = MEMO.get("code", key)
@@ -99,7 +104,8 @@ def job_config(*paths, sets=()):
     """The part of the config a rule's script reads, as one canonical string: a params entry
     `config`, so that an edit of it re-runs the job and an edit of anything else does not
     (Snakemake sees params, not what a script reads; grainbreak.core.jobs gives it to the script).
-    paths: top-level sections, or `section.member` for one member; sets: the parameter sets."""
+    paths: top-level sections, or `section.member` for one member; sets: the parameter sets.
+    """
     out = {}
     for path in paths:
         head, _, member = path.partition(".")
@@ -108,7 +114,9 @@ def job_config(*paths, sets=()):
         else:
             out[head] = config[head]
     if sets:
-        out["parameter_sets"] = {n: config["parameter_sets"][n] for n in dict.fromkeys(sets)}
+        out["parameter_sets"] = {
+            n: config["parameter_sets"][n] for n in dict.fromkeys(sets)
+        }
     return json.dumps(out, sort_keys=True)
 
 
@@ -129,7 +137,11 @@ def eq_file(eid):
 
 STUDIES = sorted(config["studies"])
 FITS = sorted(config["fits"])
-for _name in FITS:  # a fit's curve file: checked here (relative to the repository), before any job
+for (
+    _name
+) in (
+    FITS
+):  # a fit's curve file: checked here (relative to the repository), before any job
     if not os.path.isfile(config["fits"][_name]["curve"]):
         refuse(
             ConfigError(
@@ -165,14 +177,21 @@ def study_config(wildcards):
     """What a study's jobs read: its entry, the model, its base set; the solver where its route is
     not the closed form (its rotations), Sec. 3 where it draws stress-strain curves."""
     st = config["studies"][wildcards.study]
-    extra = (("solver.rotations", "solver.breakage_release", "solver.release_substeps") if st["route"] != "closed"
-             else ()) + (("sec3",) if st["plot"] == "stress_strain" else ())
+    extra = (
+        ("solver.rotations", "solver.breakage_release", "solver.release_substeps")
+        if st["route"] != "closed"
+        else ()
+    ) + (("sec3",) if st["plot"] == "stress_strain" else ())
     return job_config(*MODEL, f"studies.{wildcards.study}", *extra, sets=[st["base"]])
 
 
 #: the robustness study in the default build and the errata report (config robustness.in_report), or not
-ROBUSTNESS_REPORT = (["results/robustness/robustness.json"] if config["robustness"]["in_report"] else [])
-ROBUSTNESS_FIGURE = (["results/robustness/robustness.png"] if config["robustness"]["in_report"] else [])
+ROBUSTNESS_REPORT = (
+    ["results/robustness/robustness.json"] if config["robustness"]["in_report"] else []
+)
+ROBUSTNESS_FIGURE = (
+    ["results/robustness/robustness.png"] if config["robustness"]["in_report"] else []
+)
 
 
 def robustness_chunks(wildcards):

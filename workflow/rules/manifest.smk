@@ -1,8 +1,11 @@
 rule manifest:
     """results/manifest.json: every file under results/ with its sha256; the timings flagged by name.
-    Its inputs are every other target of `rule all` (read when the DAG is built), so it runs last."""
+    Its inputs are every other target of `rule all` (read when the DAG is built), so it runs last.
+    """
     input:
-        targets=lambda wildcards: [f for f in rules.all.input if f != "results/manifest.json"],
+        targets=lambda wildcards: [
+            f for f in rules.all.input if f != "results/manifest.json"
+        ],
         code=code("manifest.py"),
     output:
         "results/manifest.json",

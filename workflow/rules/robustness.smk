@@ -56,7 +56,13 @@ rule robustness_merge:
         runtime=60,
     params:
         config=job_config(
-            *MODEL, *FIGURES, "sec3", "solver", "claims", "robustness", sets=figure_sets(config)
+            *MODEL,
+            *FIGURES,
+            "sec3",
+            "solver",
+            "claims",
+            "robustness",
+            sets=figure_sets(config),
         ),
     script:
         "../scripts/robustness_merge.py"
