@@ -119,8 +119,8 @@ benchmarks:
 # choices.  A list is sampled as discrete levels, {log: [a, b]} / {lin: [a, b]} continuously; an
 # unknown left out of the box stays at our choice.  About 0.2 s per point on this machine.
 robustness:
-  # part of the default build and of the errata report? The study costs about 0.15 s of CPU per point
-  # (2048 points: ~5 min of CPU, ~3 min on 2 cores); `snakemake -j2 robustness` builds it alone.
+  # part of the default build and of the errata report? The study costs about 0.05 s of CPU per point
+  # (2048 points: ~100 s of CPU in 4 jobs, ~1.5 min on 2 cores); `snakemake -j2 robustness` builds it alone.
   in_report: false
   n: 2048
   design: sobol

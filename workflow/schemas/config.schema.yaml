@@ -471,7 +471,7 @@ $defs:
     properties:
       in_report:
         default: false
-        description: 'build the study with the default target and show its table in the errata report (about 0.15
+        description: 'build the study with the default target and show its table in the errata report (about 0.05
           s of CPU per point; off: `snakemake -j2 robustness` builds it alone)'
         title: In Report
         type: boolean

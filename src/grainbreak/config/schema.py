@@ -333,7 +333,7 @@ class Robustness(Section):
     """results/robustness/: every verdict of the errata report over the box of what the paper leaves open."""
 
     in_report: Flag("build the study with the default target and show its table in the errata report (about "
-                    "0.15 s of CPU per point; off: `snakemake -j2 robustness` builds it alone)") = False
+                    "0.05 s of CPU per point; off: `snakemake -j2 robustness` builds it alone)") = False
     n: Num("points of the space-filling sample (Sobol: a power of 2 keeps its balance)", 2, 10**7, integer=True) = 2048
     design: Choice(("sobol", "lhs"), "scrambled Sobol sequence or Latin hypercube (scipy.stats.qmc)") = "sobol"
     seed: Num("random seed of the scrambling", 0, integer=True) = 0

@@ -72,7 +72,7 @@ def _intro(r):
 
 #: the section's text when the study is not part of the build
 NOT_BUILT = ("Not part of this build (config robustness.in_report: false): the study evaluates every verdict at "
-             "each point of a 2048-point sample, about 0.15 s of CPU per point. `snakemake -j2 robustness` builds "
+             "each point of a 2048-point sample, about 0.05 s of CPU per point. `snakemake -j2 robustness` builds "
              "results/robustness/ alone; with robustness.in_report: true the default build makes it and this report "
              "carries its table.")
 HEADING = "Robustness of every verdict over what the paper leaves open"
