@@ -22,7 +22,8 @@ from grainbreak.core.paths import CONFIG_FILE  # noqa: E402
 from grainbreak.model.choices import BREAKAGE_RELEASE  # noqa: E402
 from grainbreak.model.parameters import resolve, resolve_choices  # noqa: E402
 from grainbreak.solve.incremental import solve  # noqa: E402
-from grainbreak.verify.lammps.compare import SOLVER_OPTIONS, crosscheck, dmax_for  # noqa: E402
+from grainbreak.verify.lammps.compare import SOLVER_OPTIONS, dmax_for  # noqa: E402
+from grainbreak.verify.lammps.runs import crosscheck  # noqa: E402
 
 
 def main(argv=None):
@@ -36,7 +37,7 @@ def main(argv=None):
     s = dict(cfg["crosscheck"], rate_check=False, scaling_factor=0.0)
     if a.quick:
         s.update(QUICK)
-    rec = crosscheck(p, s)
+    rec = crosscheck(p, s, cfg["sec3"])
     lb = rec["lammps"]["breakage"]
     dmax = dmax_for(p, s["dmax_over_delta_b"])
     ours = {"rotations": cfg["solver"]["rotations"], "broken_tension": resolve_choices(cfg)["broken_contact_tension"],
