@@ -100,9 +100,9 @@ def test_lammps_curve_recovers_its_parameters(cfg):
 def test_live_lammps_curve(cfg):
     pytest.importorskip("lammps")
     from grainbreak.cli.commands import QUICK
-    from grainbreak.verify.lammps.compare import crosscheck
+    from grainbreak.verify.lammps.runs import crosscheck
 
-    rec = crosscheck(P.resolve(cfg, base(cfg)), dict(cfg["crosscheck"], **QUICK))
+    rec = crosscheck(P.resolve(cfg, base(cfg)), dict(cfg["crosscheck"], **QUICK), cfg["sec3"])
     D = np.array([x[0] for x in rec["lammps_curve"]])
     F = np.array([x[1] for x in rec["lammps_curve"]])
     _check_lammps_fit(cfg, D, F)

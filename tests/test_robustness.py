@@ -60,20 +60,21 @@ def test_point_at_our_choices_is_the_claims_own_verdict(cfg, mods):
     assert R.config_at(cfg, R.ours(cfg))["choices"] == cfg["choices"]
 
 
-def test_claims_read_44_literally_so_the_point_picks_the_other_reading(cfg, mods):
-    """The main verdict of the claims does not read sec3.eps1_sign (both readings of (44) are evaluated,
-    the other as verdict_other_reading_of_44): the robustness point must choose between them."""
+def test_the_claims_follow_the_points_reading_of_44(cfg, mods):
+    """The claims' main verdict reads sec3.eps1_sign (the route through Sec. 3 takes it), and also gives
+    the other reading of (44) as verdict_other_reading_of_44: at a point with the other sign, the main
+    verdict is the literal point's other reading, and the robustness row takes the main verdict."""
     claims = load_claims(PAPER_DIR)
     a = evaluate_claims(claims, *mods, cfg)
     c = copy.deepcopy(cfg)
     c["sec3"]["eps1_sign"] = "expansion_positive"
-    b = evaluate_claims(claims, *mods, c)
-    assert [x["verdict"] for x in a] == [x["verdict"] for x in b]
-    assert any(x.get("verdict_other_reading_of_44") for x in a)
+    b = {x["id"]: x for x in evaluate_claims(claims, *mods, c)}
+    others = [x for x in a if x.get("verdict_other_reading_of_44")]
+    assert others
     row = R.evaluate_point(cfg, {**R.ours(cfg), "eps1_sign": "expansion_positive"}, claims, *mods)
-    for x in a:
-        if x.get("verdict_other_reading_of_44"):
-            assert row[f"claim|{x['id']}|derived"] == x["verdict_other_reading_of_44"]["derived"]
+    for x in others:
+        assert b[x["id"]]["verdict"]["derived"] == x["verdict_other_reading_of_44"]["derived"], x["id"]
+        assert row[f"claim|{x['id']}|derived"] == b[x["id"]]["verdict"]["derived"], x["id"]
 
 
 def test_every_validity_note_has_a_known_kind(cfg, mods):

@@ -3,7 +3,7 @@ for `grainbreak fit`, with its provenance in '#' comment lines.
 
     python tools/lammps_curve.py [--parameter-set NAME] [--quick] OUT.csv
 
-The run is the cross-check's (grainbreak.verify.lammps.compare.crosscheck with the crosscheck settings
+The run is the cross-check's (grainbreak.verify.lammps.runs.crosscheck with the crosscheck settings
 of config/config.yaml, optionally the CLI's --quick overrides): disc 4 pushed through breakage in a DEM
 code we did not write.  Columns: Delta (m, the push), F (N); the breakage increment gives two rows at
 the same Delta (before / after the bonds are deleted and the assembly relaxed).

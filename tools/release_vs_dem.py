@@ -3,7 +3,7 @@
     python tools/release_vs_dem.py [--parameter-set NAME] [--quick]
 
 Default set: Fig. 7's first (beta = 0.6, where caps are active when the bonds break).  LAMMPS runs the
-cross-check (grainbreak.verify.lammps.compare.crosscheck, the crosscheck settings of config/config.yaml;
+cross-check (grainbreak.verify.lammps.runs.crosscheck, the crosscheck settings of config/config.yaml;
 --quick: the CLI's QUICK overrides); our incremental solver runs with the conventions LAMMPS fixes
 (broken_history = breakage, broken_tension = none) and with ours (reference, the config's tension).
 """

@@ -6,9 +6,9 @@ choices theta_b_energy and broken_contact_tension, and the Sec. 3 readings of (4
 `sec3`).  At a point we evaluate, on the fastest route that is exact for each:
 
 * every claim of paper/claims.yaml by grainbreak.audit.claims itself (closed form, derived and
-  printed; the claims are statements about the paper's route).  The claims evaluate (44) both ways:
-  their `verdict` is the literal reading, `verdict_other_reading_of_44` the other; the point's
-  eps1_sign picks one (the main verdict does not read sec3.eps1_sign, tested);
+  printed; the claims are statements about the paper's route), at the point's Sec. 3 readings: the
+  route through Sec. 3 takes sec3.eps1_sign, so the main verdict is the point's reading of (44)
+  (tested; the claims' verdict_other_reading_of_44 is the other one, not used here);
 * every validity finding of the closed form at the paper's parameter sets (closedform.validity:
   a cap reached or a contact opening before breakage, the energy-balance rotation against (17));
 * the Fig. 5 numbers: derived and printed closed form (Delta_b, F_b, F_after of the energy balance,
@@ -135,12 +135,8 @@ def classify(note):
 
 def _claims(point_cfg, claims, derived, printed):
     out = {}
-    literal = point_cfg["sec3"]["eps1_sign"] == "literal"
     for ent in evaluate_claims(claims, derived, printed, point_cfg, readings=False):
-        v = ent["verdict"]
-        if not literal and ent.get("verdict_other_reading_of_44"):
-            v = ent["verdict_other_reading_of_44"]
-        for route, verdict in v.items():
+        for route, verdict in ent["verdict"].items():  # at the point's readings, eps1_sign included
             out[f"{ent['id']}|{route}"] = verdict
         for route, verdict in (ent.get("force_verdict") or {}).items():
             out[f"{ent['id']}|{route}|force"] = verdict
