@@ -205,7 +205,7 @@ def test_public_objects_are_documented():
             obj = getattr(mod, attr)
             if (inspect.isfunction(obj) or inspect.isclass(obj)) and obj.__module__ == name and not obj.__doc__:
                 missing.append(f"{name}.{attr}")
-    assert len(missing) <= 66, missing  # a ratchet: lower it as docstrings are written
+    assert len(missing) <= 0, missing  # a ratchet: lower it as docstrings are written
 
 
 def test_the_workflow_is_snakefmt_formatted_and_lint_clean(tmp_path):

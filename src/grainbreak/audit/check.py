@@ -29,6 +29,8 @@ __all__ = ["STATUSES", "check_item", "run", "dimension", "printed_tree"]
 
 
 def dimension(item, ctx):
+    """The dimension check of one item's sides over ctx.units: (text for the entry, problem or None), the
+    problem 'lhs-rhs' where the two sides differ, or the DimensionError's message; index notation is not checked."""
     try:
         parts = []
         for side in ("lhs", "rhs", "expr", "condition"):
@@ -151,6 +153,8 @@ def _check(eq, item, ctx, base) -> Entry:
 
 
 def run(equations: dict, derived: dict, symbols: dict, only=None) -> list:
+    """The entries of every printed item of `equations` ({id: Equation}), in equation order, against the
+    derivation's expressions `derived` and the units of `symbols`; only: the (id, item) pairs to check (None: all)."""
     ctx = Context(derived, symbols, equations)
     out = []
     for eid in sorted(equations, key=lambda s: int(s)):

@@ -34,6 +34,8 @@ def components(expr, item, ctx, idx_ctx):
 
 
 def idx_ctx(eid):
+    """The index-notation context of equation `eid` (grainbreak.audit.indices): Sec. 2.3's n, t for
+    (19)-(22), else Sec. 3's n = (-sin, cos), t = (cos, sin), with fields of (x1, x2) for (1)-(4)."""
     n = int(eid)
     if 19 <= n <= 22:
         return ctx_2_3(None)
@@ -110,6 +112,8 @@ def _worst(A, B, mode):
 
 
 def num_diff(pc, ec, ctx, mode):
+    """Numeric spot check of the printed components `pc` against the reference components `ec` at random
+    points (ctx.rng): the largest relative difference (mode as in _worst), None where a field occurs."""
     syms = set()
     for d in (pc, ec):
         for v in d.values():

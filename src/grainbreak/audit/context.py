@@ -30,6 +30,9 @@ class Expected:
 
 
 class Context:
+    """What every check reads: the derivation's expressions (`d`), the symbols with their units and LaTeX
+    names, the transcribed equations (`eqs`), and the random stream of the numeric spot checks (`rng`)."""
+
     def __init__(self, derived: dict, symbols: dict, equations: dict):
         self.d = derived
         self.symbols = symbols
@@ -57,4 +60,5 @@ class Context:
 
 
 def sub(expr, mapping):
+    """expr with the keys of `mapping` (symbol names or sympy objects) replaced by its values (xreplace)."""
     return expr.xreplace({S(k) if isinstance(k, str) else k: v for k, v in mapping.items()})

@@ -92,6 +92,7 @@ def tree_paths(expr, path=()):
 
 
 def node_at(expr, path):
+    """The node of expr at `path` (argument positions from the root; [] is expr itself)."""
     for i in path:
         expr = expr.args[i]
     return expr
@@ -205,6 +206,7 @@ def apply_edits(tree, edits):
 
 
 def to_dicts(edits) -> list:
+    """The edits in their stored form (the dicts of Entry.edits; from_dicts reads them back)."""
     return [e.to_dict() for e in edits]
 
 

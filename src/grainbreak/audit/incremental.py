@@ -47,6 +47,7 @@ LAST_RUN = "last_run"
 
 
 def code_key() -> str:
+    """The key of the checking code: inputs_key of the import closure of AUDIT_CODE (module docstring)."""
     return inputs_key(code_files(AUDIT_CODE))
 
 

@@ -57,6 +57,7 @@ def integrate_period(expr, x=THC):
 
 
 def is_index(s):
+    """Is s an index (i, j, k, l: an integer Symbol named in INDEX_NAMES)?"""
     return s.is_Symbol and s.name in INDEX_NAMES and s.is_integer
 
 
@@ -118,6 +119,8 @@ def expand_index(expr, free: dict, ctx):
 
 
 def ctx_2_3(ctx):
+    """The context of Sec. 2.3's index notation ((19)-(22)): n = (n_x, n_y), t = (n_y, -n_x), and the
+    components of u_a, u_b, du renamed ua_x, ..., du_y.  The argument is not used."""
     subs = {S("t_x"): S("n_y"), S("t_y"): -S("n_x")}
     for fld, name in (("u_a", "ua"), ("u_b", "ub"), ("du", "du")):
         for k, axis in ((1, "x"), (2, "y")):
@@ -126,4 +129,5 @@ def ctx_2_3(ctx):
 
 
 def ctx_sec3():
+    """The context of Sec. 3's index notation: n = (-sin theta_c, cos theta_c), t = (cos theta_c, sin theta_c)."""
     return {"n": (-sp.sin(THC), sp.cos(THC)), "t": (sp.cos(THC), sp.sin(THC))}

@@ -76,6 +76,8 @@ def elastic_stage_facts(d):
 
 
 def mechanics_entries(d) -> list:
+    """The mechanics entries (module docstring) from the derivation's expressions `d`: (42)/equilibrium,
+    (40)/dissipation, (51)/elastic_stage, (11) and (12)/general_Phi; their impact is attached in the impact job."""
     out = []
     eq = equilibrium_facts(d)
     out.append(make_entry(

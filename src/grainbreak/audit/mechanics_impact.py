@@ -117,6 +117,8 @@ def fabric_numbers(derived_mod, config, choices):
 
 
 def couple_stress_note(derived_mod, config, choices):
+    """The impact of (12)/general_Phi: none on Figs. 6-7, which draw sigma_d and eps_v, not the couple stress mu
+    (the arguments of every MECHANICS_IMPACTS function, not used)."""
     return {"scope": "Sec. 3 couple stress", "percent": None, "largest_percent": 0.0, "changes_figure": [],
             "note": "none on Figs. 6-7: they draw sigma_d and eps_v, not the couple stress mu"}
 

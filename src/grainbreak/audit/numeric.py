@@ -13,6 +13,8 @@ REL_TOL = 1e-9
 
 
 def rand_values(syms, rng, n=N_POINTS):
+    """n random values of each symbol from rng, drawn in the order of the names: uniform on [0.5, 2] for a
+    positive symbol, of random sign and magnitude in [0.2, 1] otherwise.  {symbol: array}."""
     vals = {}
     for s in sorted(syms, key=str):
         if s.is_positive:
@@ -65,6 +67,8 @@ def ev(expr, env, funcs=None):
 
 
 def rel_diff(a, b):
+    """Largest relative difference |a - b| / max(|a|, |b|) over the points (complex); a point where both are 0
+    counts 0."""
     a, b = np.asarray(a, dtype=complex), np.asarray(b, dtype=complex)
     scale = np.maximum(np.maximum(np.abs(a), np.abs(b)), 1e-300)
     d = np.abs(a - b) / scale

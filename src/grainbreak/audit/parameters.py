@@ -11,6 +11,9 @@ __all__ = ["parameter_entries"]
 
 
 def parameter_entries(printed_params: dict, config: dict) -> list:
+    """The entries of the Sec. 4 parameters: each listed parameter of paper/parameters.yaml (`printed_params`)
+    against its printed value, relation and unit, or our named choice (config) where it is printed twice or not at
+    all; then the unit of mu^L sigma^L in (18), and one entry per figure set."""
     ch = config["choices"]
     pc = config["paper_constants"]
     listed = printed_params["listed_parameters"]

@@ -83,6 +83,7 @@ def sample(rob):
 
 
 def chunk(points, i, n):
+    """The i-th of n consecutive slices of equal size (the last may be shorter or empty) of `points`."""
     size = math.ceil(len(points) / n)
     return points[i * size:(i + 1) * size]
 

@@ -29,6 +29,7 @@ _FIELDS = ("printed", "corrected", "correction", "evidence", "reference")
 
 
 def add_parser(sub):
+    """The `audit` subcommand on the subparsers `sub` (cmd_audit its function); returns its parser."""
     a = sub.add_parser("audit", help="check printed equations against the derivation (status, correction, evidence)")
     a.add_argument("ids", nargs="*", metavar="N", help="equation numbers (1-57); default: all")
     a.add_argument("--item", action="append", metavar="NAME", help="only this item (e.g. K1e); repeatable")
@@ -78,6 +79,7 @@ def _check_items(paper_dir, extra, items, ids):
 
 
 def cmd_audit(args):
+    """`grainbreak audit` (module docstring): the entries as text (the counts on stderr) or as JSON; exit code 0."""
     from ..audit.incremental import audit
     from ..core.memo import Memo
     from ..core.paths import cache_dir

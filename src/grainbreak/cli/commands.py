@@ -310,6 +310,7 @@ def _common(sp):
 
 
 def build_parser():
+    """The parser of every subcommand (module docstring), a usage error in one line."""
     ap = OneLineParser(prog="grainbreak", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
     b = sub.add_parser("breakage", help="breakage point (closed form or incremental solver)")
@@ -337,6 +338,8 @@ def build_parser():
 
 
 def main(argv=None):
+    """The command line: parse argv (None: sys.argv) and run the subcommand; returns its exit code (a
+    GrainbreakError: one line on stderr and its exit code)."""
     ap = build_parser()
     args = ap.parse_args(argv)
     if getattr(args, "config", "x") is None:

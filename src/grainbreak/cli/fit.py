@@ -54,6 +54,8 @@ def _dir_ok(path, flag):
 
 
 def cmd_fit(args):
+    """`grainbreak fit` (module docstring): the fit of the curve, written to --out and --figure if given, shown
+    as JSON or as text; exit code 0."""
     from ..config.validate import load_config
     from ..model.parameters import resolve_choices
     from ..verify.fit import Problem, fit, read_curve

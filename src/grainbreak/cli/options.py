@@ -11,6 +11,7 @@ __all__ = ["parse_assignments", "load_params_file", "overrides"]
 
 
 def parse_assignments(items, flag):
+    """{name: value} (strings, stripped) of NAME=VALUE items; InputError naming `flag` for an item without '='."""
     out = {}
     for item in items or []:
         if "=" not in item:
@@ -21,6 +22,7 @@ def parse_assignments(items, flag):
 
 
 def load_params_file(path):
+    """The mapping of a --params YAML file (values checked by overrides); InputError if it is not a mapping."""
     data = read_yaml(path, InputError, f"--params {path}")
     if not isinstance(data, dict):
         raise InputError(f"--params {path}: must be a mapping of parameter names to numbers")

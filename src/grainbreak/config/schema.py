@@ -390,6 +390,7 @@ class Config(Section):
 
 
 def json_schema() -> dict:
+    """The JSON schema (draft 2020-12) of the configuration, generated from Config (what --write stores)."""
     schema = Config.model_json_schema()
     return {"$schema": "https://json-schema.org/draft/2020-12/schema",
             "$comment": "Generated from grainbreak.config.schema (python -m grainbreak.config.schema --write); "

@@ -35,6 +35,7 @@ def module_file(name: str, src: str = SRC):
 
 
 def module_name(path: str, src: str = SRC) -> str:
+    """The dotted name of the module of a source file under src (an __init__.py gives its package)."""
     rel = os.path.relpath(os.path.abspath(path), src)
     parts = rel[:-3].split(os.sep)
     if parts[-1] == "__init__":

@@ -15,10 +15,12 @@ __all__ = ["dumps", "write_json", "write_csv", "write_text"]
 
 
 def dumps(obj, default=None) -> str:
+    """obj as reproducible JSON text: sorted keys, indent 1, a final newline (default: as for json.dumps)."""
     return json.dumps(obj, indent=1, sort_keys=True, default=default) + "\n"
 
 
 def write_text(path, text: str) -> None:
+    """Write text to path atomically: to a temporary file next to it, then moved into place (newlines as given)."""
     path = os.fspath(path)
     tmp = f"{path}.{os.getpid()}.tmp"
     with open(tmp, "w", newline="") as fh:
@@ -27,6 +29,7 @@ def write_text(path, text: str) -> None:
 
 
 def write_json(path, obj, default=None) -> None:
+    """Write obj to path as dumps() gives it, atomically (write_text)."""
     write_text(path, dumps(obj, default))
 
 

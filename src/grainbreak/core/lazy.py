@@ -16,6 +16,8 @@ __all__ = ["exports"]
 
 
 def exports(package: str, table: dict):
+    """(__all__, __getattr__, __dir__) of `package` for the table {module: [name, ...]}: each name imported from
+    its module on first access; ImportError if a name would shadow a submodule."""
     where = {name: mod for mod, names in table.items() for name in names}
     here = sys.modules[package].__path__[0]
     clash = [n for n in where if os.path.exists(os.path.join(here, n + ".py")) or os.path.isdir(os.path.join(here, n))]

@@ -32,6 +32,7 @@ def digest(*parts) -> str:
 
 
 def file_digest(path) -> str:
+    """sha256 (hex) of a file's bytes."""
     with open(path, "rb") as fh:
         return hashlib.sha256(fh.read()).hexdigest()
 

@@ -18,6 +18,7 @@ PRINTED_CODE = ("grainbreak.paper.printed", "grainbreak.symbolic.codegen")
 
 
 def inputs_key(paths) -> str:
+    """The key of a list of files: sha256 over each file's base name and bytes, in the given order (20 hex digits)."""
     h = hashlib.sha256()
     for path in paths:
         h.update(os.path.basename(path).encode())
@@ -27,6 +28,8 @@ def inputs_key(paths) -> str:
 
 
 def code_files(modules) -> list:
+    """The source files of the import closure of `modules` (dotted names): absolute, sorted by their path
+    in the repo."""
     files = closure([module_file(m) for m in modules])
     return sorted((os.path.abspath(f) for f in files), key=lambda f: os.path.relpath(f, REPO))
 

@@ -68,6 +68,7 @@ BONDS = tuple(i for i, c in enumerate(CONTACTS) if c.kind == "bond")
 
 
 def contact(name: str) -> Contact:
+    """The Contact named `name` (as in (26): '4-3', ...); KeyError naming the contacts otherwise."""
     for c in CONTACTS:
         if c.name == name:
             return c

@@ -49,6 +49,7 @@ __all__ = ["cell_area", "contact_displacements", "disc3_view", "element", "along
 
 
 def cell_area(sec3, R):
+    """V of (56): the hexagonal cell 2 sqrt(3) R^2, or the area (m^2) given as config `sec3.cell_area`."""
     return 2 * math.sqrt(3) * R**2 if sec3["cell_area"] == "hexagonal" else float(sec3["cell_area"])
 
 

@@ -52,6 +52,7 @@ TINY = sys.float_info.min  # smallest normal float: a subnormal input is a typo,
 
 
 def allowed(name: str) -> str:
+    """What a value of the parameter or shortcut `name` must be, in words (for the error messages)."""
     unit, lo, kind, meaning = _ALL[name]
     rel = ">" if kind == "gt" else ">="
     return f"a finite number {rel} {lo:g} ({unit}; {meaning})"
@@ -157,6 +158,8 @@ def resolve(config: dict, set_name: str | None = None, overrides: dict | None = 
 
 
 def resolve_choices(config: dict, overrides: dict | None = None, where: str = "config") -> dict:
+    """The named choices {name: value}: config `choices`, each replaced by its --choice override if given;
+    ConfigError for an unknown choice or a value not allowed."""
     for k in overrides or {}:
         if k not in CHOICES:
             raise ConfigError(f"--choice: unknown choice {k!r}; known: {', '.join(CHOICES)}")

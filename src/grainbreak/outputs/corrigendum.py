@@ -93,6 +93,8 @@ def filter_css(statuses) -> str:
 
 
 def corrigendum_html(rep, mathml, impact_text) -> list:
+    """The corrigendum as lines of HTML: its table of contents, then one section per erratum (sections(rep));
+    mathml, impact_text: the report's helpers (grainbreak.outputs.report_html, report)."""
     esc = html.escape
     secs = sections(rep)
     errata = [s for s in secs if s["status"] not in ("ambiguous", "unverifiable")]
@@ -131,6 +133,8 @@ def corrigendum_html(rep, mathml, impact_text) -> list:
 
 
 def corrigendum_md(rep, impact_text, md_escape) -> list:
+    """The corrigendum as lines of Markdown (TeX between $$), one section per erratum (sections(rep));
+    impact_text, md_escape: the report's helpers (grainbreak.outputs.report)."""
     L = ["", "## Corrigendum", "",
          "Each erratum: the equation as printed (the paper's LaTeX), the transcription checked, the corrected form "
          "(the found edit applied to the transcription, nothing re-simplified; changed parts in red, a dropped term "

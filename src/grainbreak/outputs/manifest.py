@@ -54,6 +54,7 @@ NOT_ARTEFACTS = ("screenshots",)
 
 
 def exception_reason(rel: str):
+    """Why the results/-relative file `rel` is not byte-reproducible (NOT_REPRODUCIBLE), or None if it is."""
     for pattern, why in NOT_REPRODUCIBLE.items():
         if fnmatch.fnmatchcase(rel, pattern):
             return why
@@ -61,6 +62,7 @@ def exception_reason(rel: str):
 
 
 def sha256(path: str) -> str:
+    """sha256 (hex) of a file, read in blocks of 1 MiB."""
     h = hashlib.sha256()
     with open(path, "rb") as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
@@ -85,6 +87,7 @@ def tree(results_dir: str) -> dict:
 
 
 def build(results_dir: str) -> dict:
+    """The manifest of results_dir: every artefact with its sha256 and size, the named exceptions without a hash."""
     artefacts, exceptions = {}, {}
     for rel, digest in tree(results_dir).items():
         why = exception_reason(rel)
@@ -102,6 +105,7 @@ def build(results_dir: str) -> dict:
 
 
 def write(results_dir: str, path: str | None = None) -> dict:
+    """The manifest of results_dir, written to `path` (default: results_dir/manifest.json) and returned."""
     man = build(results_dir)
     write_json(path or os.path.join(results_dir, MANIFEST), man)
     return man

@@ -22,6 +22,7 @@ def sci(x) -> str:
 
 
 def num(x, fmt="{:.4g}"):
+    """x formatted with fmt, or '—' for None."""
     return "—" if x is None else fmt.format(x)
 
 
@@ -41,6 +42,9 @@ def routes(sec3_figs: dict) -> list:
 
 def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex: dict, sec3_figs=None,
           bench=None, robustness=None) -> dict:
+    """The report's content (module docstring) from the pipeline's results: checks.json, the claims, impact.json,
+    the Fig. 5 data, the printed equations' LaTeX and, where given, the Figs. 6-7 data (routes), the benchmarks
+    and the robustness study."""
     entries = checks["entries"] + impact["extra_entries"]
     by_id = {}
     for e in entries:
@@ -81,6 +85,8 @@ def build(checks: dict, claims: list, impact: dict, fig5: dict, equations_latex:
 
 # --------------------------------------------------------------------------- text helpers
 def impact_text(e):
+    """An entry's impact in one line: its summary, the Fig. 5 changes, the cap check, the thresholds or the
+    largest change; '' if it has none."""
     imp = e.get("impact")
     if not imp:
         return ""
@@ -144,6 +150,9 @@ def bench_parts(bench):
 
 
 def bench_rows(b):
+    """The rows of the benchmark tables: (solver, setting, largest error) of the work-precision runs, and
+    (output, n ok, max and 99.9 % quantile of the relative error, largest ratio to eps kappa, where) of the
+    stress test."""
     wp, st = b.get("work_precision"), b.get("stress_test")
     rows = []
     if wp:
@@ -187,4 +196,5 @@ def verdict_text(c):
 
 
 def md_escape(s):
+    """s fit for a Markdown table cell: '|' escaped, newlines as spaces."""
     return str(s).replace("|", "\\|").replace("\n", " ")

@@ -79,6 +79,7 @@ HEADING = "Robustness of every verdict over what the paper leaves open"
 
 
 def robustness_md(rep):
+    """The robustness section as lines of Markdown (a note if the study was not built)."""
     r = rep.get("robustness")
     if not r:
         return ["", f"## {HEADING}", "", NOT_BUILT]
@@ -91,6 +92,7 @@ def robustness_md(rep):
 
 
 def robustness_html(rep):
+    """The robustness section as lines of HTML (a note if the study was not built)."""
     r = rep.get("robustness")
     esc = html.escape
     if not r:
@@ -122,6 +124,7 @@ def _release_head(hows):
 
 
 def release_md(rep):
+    """The release section (F after breakage under each release choice) as lines of Markdown; none without it."""
     rows = rep.get("release")
     if not rows:
         return []
@@ -134,6 +137,7 @@ def release_md(rep):
 
 
 def release_html(rep):
+    """The release section (F after breakage under each release choice) as lines of HTML; none without it."""
     rows = rep.get("release")
     if not rows:
         return []

@@ -14,6 +14,8 @@ __all__ = ["to_html", "mathml", "CSS"]
 
 
 def mathml(tex: str, display: str = "inline") -> str:
+    """LaTeX as MathML (display 'inline' or 'block'), alignment marks, unpaired delimiters and a final comma or
+    full stop dropped; the source in <code> where latex2mathml fails, '' for no tex."""
     if not tex:
         return ""
     try:
@@ -83,6 +85,7 @@ def entries_table(rep) -> list:
 
 
 def to_html(rep: dict) -> str:
+    """The errata report `rep` (grainbreak.outputs.report.build) as one self-contained HTML page."""
     s = rep["summary"]
     esc = html.escape
     shown = [k for k, v in s["counts"].items() if v]

@@ -32,6 +32,7 @@ def bench_md(b):
 
 
 def to_markdown(rep: dict) -> str:
+    """The errata report `rep` (grainbreak.outputs.report.build) as Markdown text."""
     s = rep["summary"]
     L = [f"# Errata report: {rep['paper']}", "",
          "Built by the grainbreak pipeline from the transcription in `paper/`, the derivation and the figure data. "

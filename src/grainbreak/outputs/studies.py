@@ -31,12 +31,15 @@ CRIT_CODE = {"tension": 0, "shear": 1, "moment": 2, None: -1}
 
 
 def points(study):
+    """Every point of a study: the product of the value grids of its `vary` parameters, as {name: value}."""
     names = list(study["vary"])
     grids = [values(study["vary"][k], k) for k in names]
     return [dict(zip(names, combo)) for combo in itertools.product(*grids)]
 
 
 def chunk(study, i):
+    """The points of the study's chunk i: the i-th of study['chunks'] consecutive slices of equal size (the last
+    may be shorter or empty)."""
     pts = points(study)
     n = study["chunks"]
     size = math.ceil(len(pts) / n)

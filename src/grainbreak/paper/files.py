@@ -42,6 +42,8 @@ def _rel(path):
 
 
 def load_symbols(paper_dir=PAPER_DIR) -> dict:
+    """paper/symbols.yaml's symbols, checked: {name: {latex, unit, meaning}}; TranscriptionError naming the file
+    and the symbol."""
     path = os.path.join(paper_dir, "symbols.yaml")
     data = read_paper_yaml(path)
     if not isinstance(data, dict) or not isinstance(data.get("symbols"), dict):
@@ -128,6 +130,7 @@ def read_equation(path, names, parse_fn) -> Equation:
 
 
 def equation_path(eid: str, paper_dir=PAPER_DIR) -> str:
+    """The file of equation `eid`: paper/equations/eqNN.yaml."""
     return os.path.join(paper_dir, "equations", f"eq{int(eid):02d}.yaml")
 
 

@@ -20,6 +20,8 @@ __all__ = ["USED", "build"]
 
 
 def build(paper_dir=None) -> Derivation:
+    """The printed closed forms of (34)-(37), (41), (43) as a Derivation (module docstring), from the
+    transcription in paper_dir (None: paper/)."""
     eqs = load_equations(**({"paper_dir": paper_dir} if paper_dir else {}), ids=USED)
     out = Derivation()
     K1e, K2e = eqs["35"].items["K1e"].rhs, eqs["35"].items["K2e"].rhs

@@ -22,6 +22,8 @@ def load_equation(path, names) -> Equation:
 
 
 def load_equations(paper_dir=PAPER_DIR, ids=None) -> dict:
+    """The equations of paper_dir (those of `ids`, else all) with their sympy forms: {id: Equation};
+    TranscriptionError if an equation is transcribed twice."""
     names = set(load_symbols(paper_dir))
     out = {}
     for path in equation_paths(paper_dir, ids):

@@ -31,6 +31,7 @@ def parse_unit(text: str) -> tuple:
 
 
 def fmt(d) -> str:
+    """A dimension (exponents of N, m) as text: 'N·m^-1', or '1' for none."""
     parts = [f"{b}^{e}" if e != 1 else b for b, e in zip(BASE, d) if e != 0]
     return "·".join(parts) or "1"
 
@@ -82,4 +83,5 @@ def dims(expr, table: dict):
 
 
 def table_from_symbols(symbols: dict) -> dict:
+    """{name: dimension} of the symbols' units (a symbol without a unit: dimensionless)."""
     return {name: parse_unit(str(spec.get("unit", "1"))) for name, spec in symbols.items()}

@@ -165,6 +165,9 @@ def validity(states: dict, p: dict, result: Breakage):
 
 
 def breakage(mod, p, choices, equations="derived", with_contacts=True) -> Breakage:
+    """evaluate(); then, with_contacts and a breakage point found by a module with contact functions (the derived
+    one), the contact states just before breakage and the validity of the closed form (caps (15), (17), (18),
+    contact opening)."""
     res = evaluate(mod, p, choices, equations)
     if with_contacts and res.Delta_b is not None and "rn_43" in mod.FUNCTIONS:
         res.contacts = contact_states(mod, p, res.Delta_b)

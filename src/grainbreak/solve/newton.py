@@ -38,6 +38,7 @@ NONMONO = 10         # non-monotone Newton steps allowed per solve
 
 
 def shorten(dq, radius):
+    """The increment dq scaled down to the trust region: largest component at most radius (radius <= 0: as is)."""
     size = np.max(np.abs(dq))
     return dq * (radius / size) if size > radius > 0 else dq
 

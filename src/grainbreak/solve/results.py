@@ -142,6 +142,7 @@ class State:
 
 
 def zero_state(nq):
+    """The State at Delta = 0: nq zero unknowns, every contact unloaded, closed and sticking, the bonds intact."""
     z = np.zeros(NC, bool)
     return State(0.0, np.zeros(nq), np.zeros((NC, 3)), np.zeros((NC, 3)), np.zeros(NC), np.zeros(NC),
                  False, z.copy(), z.copy(), z.copy(), z.copy())

@@ -27,6 +27,7 @@ GROUPS = {"breakage_point": ("Delta_b_tension", "Delta_b_shear", "k_pre")}
 
 
 def digest(json_path) -> str:
+    """The first 16 hex digits of the sha256 of a file (the artefact's SOURCE_SHA256)."""
     with open(json_path, "rb") as fh:
         return hashlib.sha256(fh.read()).hexdigest()[:16]
 

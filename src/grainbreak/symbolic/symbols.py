@@ -28,4 +28,5 @@ def S(name: str):
 
 
 def symbols(names: str):
+    """S(name) of each of the space-separated names, as a tuple."""
     return tuple(S(n) for n in names.split())

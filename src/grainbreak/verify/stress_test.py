@@ -53,6 +53,8 @@ def _status(res):
 
 
 def float_side(mod, p, choices):
+    """The float64 side of one set: (status, governing criterion, {output: value}); a NaN discriminant from
+    overflow or underflow is named 'overflow', a singular system 'singular'."""
     try:
         res = closedform.evaluate(mod, p, choices)
     except ArithmeticError:  # NumericalError: a singular system
@@ -202,6 +204,8 @@ def run(n, seed, constants, edge, f64_py, mp_py, choices, decades=12, cond="auto
 
 
 def summarize(labels, recs, flag_ratio=1e3):
+    """The summary of the records `recs` of the sets `labels`: status counts on both sides, the mismatches, per
+    output the relative errors and their ratio to eps kappa, and the sets whose ratio exceeds flag_ratio."""
     from collections import Counter
 
     s = {"set_status_f64": dict(Counter(r["f_status"] for r in recs)),

@@ -24,6 +24,8 @@ SOLVER_OPTIONS = {"rotations": "free", "broken_tension": "none", "broken_history
 
 
 def run_solver(p, *, dmax, steps):
+    """The incremental solver with the DEM's conventions (SOLVER_OPTIONS) on p up to dmax in `steps` steps:
+    (curve, wall time in s)."""
     t = time.perf_counter()
     curve = solve(p, dmax=dmax, steps=steps, **SOLVER_OPTIONS)
     return curve, time.perf_counter() - t

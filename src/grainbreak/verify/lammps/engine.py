@@ -126,6 +126,7 @@ def import_lammps():
 
 
 def lammps_version():
+    """The version of the installed LAMMPS library as a number (e.g. 20230802), from a throw-away instance."""
     lmp = import_lammps().lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
         return int(lmp.version())

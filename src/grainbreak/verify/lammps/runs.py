@@ -34,6 +34,7 @@ CELL_POINTS = (("before_breakage", "before", "index_before"), ("after_breakage",
 
 
 def base_settings(settings):
+    """The keys of config `crosscheck` (settings) that the base run reads (BASE_SETTINGS)."""
     return {k: settings[k] for k in BASE_SETTINGS}
 
 
