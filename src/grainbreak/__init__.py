@@ -6,20 +6,21 @@ contract in pyproject.toml, run by tests/test_architecture.py):
 
     cli        commands (the `grainbreak` command line: breakage, curve, crosscheck), audit, fit; options
     config     the configuration: schema (typed models; the JSON schema is generated from them),
-               validate (one-line errors, defaults filled in)
+               fields (the field types), validate (one-line errors, defaults filled in)
     outputs    figdata, figures, plots, robustness_plot, fit_plot, mpl (figure data and drawing);
                report, report_md, report_html, report_extra, corrigendum (the errata report), site
                (results/report.html), offline (MathML at build time, the scan for external loads),
                captions (every caption in words, for Snakemake's report and the page), studies
                (parameter studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
-               (the equation check), incremental (per-item cache), latex_view (printed and corrected
+               (the equation check), dependencies (which printed equations a reference reads),
+               incremental (per-item cache), latex_view (printed and corrected
                LaTeX, the change marked); conventions, parameters, sec3,
                impact, claims, claims_file, release; mechanics, micropolar, mechanics_impact (the
                breakage step and Sec. 3 as mechanics); robustness, robustness_summary (every
                verdict over the unknowns); entry
     verify     precision (50-digit reference), stress_test, stress_cases, benchmark; lammps
-               (our DEM: engine, probe, errors; compare, runs, sets: the cross-check); fit, fit_stats
+               (our DEM: engine, probe, errors; compare, runs, sets, settings: the cross-check); fit, fit_stats
                (calibration from a curve)
     generated  loader (a job's generated module), keys (what produced it), cache (derived, mpmath,
                printed modules)
