@@ -74,15 +74,18 @@ def snakemake(cwd, *args, trace=None, watch=None):
     before = (cwd / watch).stat().st_mtime_ns if watch and (cwd / watch).exists() else None
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
+    log = tempfile.TemporaryFile(mode="w+")  # not a pipe: a full pipe would block snakemake
     p = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", "--benchmark-extended", *args], cwd=cwd,
-                         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                         env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
     seen = None
     while p.poll() is None:
         if watch and seen is None and (cwd / watch).exists() and (cwd / watch).stat().st_mtime_ns != before:
             seen = time.perf_counter() - t
         time.sleep(0.01)
     dt = time.perf_counter() - t
-    out = p.stdout.read()
+    log.seek(0)
+    out = log.read()
+    log.close()
     if p.returncode != 0:
         raise SystemExit(f"snakemake {' '.join(args)} failed:\n{out[-3000:]}")
     ru2 = resource.getrusage(resource.RUSAGE_CHILDREN)
