@@ -138,10 +138,11 @@ def test_corrected_latex_differs_from_the_printed_only_in_the_edit(typos):
 
 
 def test_the_report_opens_with_one_section_per_erratum(clean_build):
-    page = (clean_build / "results/errata/errata.html").read_text()
     import json
 
-    rep = json.loads((clean_build / "results/errata/errata.json").read_text())
+    work, _ = clean_build
+    page = (work / "results/errata/errata.html").read_text()
+    rep = json.loads((work / "results/errata/errata.json").read_text())
     body = page.split("<body>", 1)[1]
     first_h2 = re.search(r"<h2[^>]*>(.*?)</h2>", body).group(1)
     assert first_h2 == "Corrigendum"

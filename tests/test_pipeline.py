@@ -30,12 +30,12 @@ BENCH_JOBS = {"work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}
 SHOW_JOBS = {"notebook", "site"}  # they show the figures and the report: any of those changing re-runs them
 CAPTION_JOB = {"captions"}  # the captions quote the figures' data and the errata counts
-ROBUSTNESS_JOBS = {"robustness_chunk", "robustness_merge"}  # every verdict over the unknowns (closed forms)
+# every verdict over the unknowns: not in the default build (config robustness.in_report: false)
+ROBUSTNESS_JOBS = {"robustness_chunk", "robustness_merge"}
 FIT_JOBS = {"fit"}
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
 ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "dem_run", "fig5", "check_claims", "all"} | ERRATA_JOBS
-            | SEC3_JOBS | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB | ROBUSTNESS_JOBS
-            | FIT_JOBS)
+            | SEC3_JOBS | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB | FIT_JOBS)
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -134,6 +134,23 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert "Nothing to be done" in again.output, again.output[-3000:]
 
 
+def test_robustness_joins_the_default_build_only_when_asked(tmp_path_factory):
+    """robustness.in_report: false (the default) leaves the study out of `all` and of the errata report;
+    true brings its chunk and merge jobs into the default build, ahead of the report."""
+    work = copy_repo(tmp_path_factory.mktemp("robust") / "repo")
+    r = snakemake(work, "-j2", "-n")
+    assert r.returncode == 0, r.output[-3000:]
+    assert not ROBUSTNESS_JOBS & set(job_stats(r.output))
+    cfg = (work / "config/config.yaml").read_text()
+    assert "  in_report: false\n" in cfg
+    (work / "config/config.yaml").write_text(cfg.replace("  in_report: false\n", "  in_report: true\n"))
+    r = snakemake(work, "-j2", "-n")
+    assert r.returncode == 0, r.output[-3000:]
+    stats = job_stats(r.output)
+    assert ROBUSTNESS_JOBS <= set(stats) and stats["robustness_chunk"] == 4, stats
+    assert set(job_stats(r.output)) >= ALL_JOBS
+
+
 def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
     """From nothing, `snakemake results/figures/fig6.pdf` runs only what Fig. 6 needs."""
     work = copy_repo(tmp_path_factory.mktemp("fig6only"))
@@ -146,7 +163,6 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
     # not used by any figure: only the check and the report (and its readers, the captions quote its counts)
     ("12", ERRATA_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB),
     ("35", ERRATA_JOBS | SEC3_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB
-     | ROBUSTNESS_JOBS  # the robustness uses the printed forms
      | {"printed_closed_form", "fig5_data", "fig5", "check_claims"}),
 ])
 def test_editing_one_equation_reruns_only_what_uses_it(built, eq, expected):
@@ -181,7 +197,8 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
             path.write_text(edited)
             r = snakemake(work, "-j2")
             assert r.returncode == 0, r.output[-3000:]
-            assert set(job_stats(r.output)) - {"all"} == ERRATA_JOBS | SHOW_JOBS | MANIFEST_JOB, job_stats(r.output)
+            assert set(job_stats(r.output)) - {"all"} == ERRATA_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB, \
+                job_stats(r.output)
             assert memo.get(LAST_RUN, "check_equations")["checked"] == checked
             checks = json.loads((work / "results/errata/checks.json").read_text())
             fresh = audit(str(work / "paper"), str(work / "results/derivation/derivation.json"), None)

@@ -154,7 +154,7 @@ def _edits(cfg):
 
     out = [("paper_constants", scale("paper_constants", "R")),
            ("choices", put("choices", "mu_m", value=0.03)),
-           ("solver", put("solver", "dmax_over_delta_b", value=1.7)),
+           ("solver.dmax_over_delta_b", put("solver", "dmax_over_delta_b", value=1.7)),
            ("sec3", put("sec3", "contacts_per_particle", value=6)),
            ("crosscheck", put("crosscheck", "checks", value=500)),
            ("figures.fig5", put("figures", "fig5", "delta_max_over_delta_b", value=1.3)),

@@ -233,7 +233,7 @@ def link_client_conf(st: State):
     if RUN_CONF.is_symlink() or RUN_CONF.exists():
         target = Path(os.readlink(RUN_CONF)) if RUN_CONF.is_symlink() else None
         if target != st.conf and target is not None and target.exists() and target.name == "slurm.conf" \
-                and (target.parent / "pids" / "slurmctld.pid").exists():
+                and running_pid(State(str(target.parent)), "slurmctld"):  # up, not a stale PID file
             raise ClusterError(f"another local cluster is up ({target.parent}): "
                                f"python3 workflow/slurm/local_cluster.py down --state-dir {target.parent}")
         if target is None:

@@ -30,7 +30,7 @@ __all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "Recording", 
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
-COLLECTIONS = ("parameter_sets", "figures", "benchmarks", "studies")
+COLLECTIONS = ("parameter_sets", "figures", "benchmarks", "studies", "solver")
 
 
 class Recording(dict):
