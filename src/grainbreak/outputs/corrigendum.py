@@ -98,9 +98,11 @@ def corrigendum_html(rep, mathml, impact_text) -> list:
     esc = html.escape
     secs = sections(rep)
     errata = [s for s in secs if s["status"] not in ("ambiguous", "unverifiable")]
+    n_amb = sum(s["status"] == "ambiguous" for s in secs)
     H = ["<h2 id='corrigendum'>Corrigendum</h2>",
-         f"<p>{len(errata)} errata of the printed equations and of the paper's argument, then "
-         f"{len(secs) - len(errata)} ambiguous or unverifiable items. Each: the equation as printed (the paper's "
+         f"<p>{len(errata)} errors of the printed equations and of the paper's argument (typo, inconsistent, unit, "
+         f"duplicate, missing), then {n_amb} ambiguous items (the report counts these among its errata too) and "
+         f"{len(secs) - len(errata) - n_amb} unverifiable ones. Each: the equation as printed (the paper's "
          "LaTeX), the transcription it was checked from, and the corrected form made by applying the found edit to "
          "that transcription — same notation, same order of terms, nothing re-simplified; "
          "<span class='mark'>the changed parts in red</span>, a dropped term struck out.</p>",
