@@ -47,7 +47,7 @@ from ..symbolic.parsing import parse
 from .indices import INDEX_NAMES
 
 __all__ = ["OPS", "GLOBAL_OPS", "Edit", "Candidate", "apply_edits", "to_dicts", "from_dicts", "node_at",
-           "tree_paths", "replace_at", "compatible"]
+           "tree_paths", "replace_at", "rebuild", "compatible"]
 
 #: op -> the names of its arguments
 OPS = {"drop_term": (), "negate_term": (), "multiply_term": ("factor",), "drop_factor": (),
@@ -98,7 +98,9 @@ def node_at(expr, path):
     return expr
 
 
-def _rebuild(node, args):
+def rebuild(node, args):
+    """node with new args, as printed: sums, products and powers unevaluated (a sum or product of one
+    argument is that argument), other functions evaluated."""
     if isinstance(node, (sp.Add, sp.Mul)):
         return args[0] if len(args) == 1 else node.func(*args, evaluate=False)
     if isinstance(node, sp.Pow):
@@ -113,7 +115,7 @@ def _rename(node, old, new):
         return new
     if not node.args or old not in node.free_symbols:
         return node
-    return _rebuild(node, [_rename(a, old, new) for a in node.args])
+    return rebuild(node, [_rename(a, old, new) for a in node.args])
 
 
 def replace_at(expr, path, new):
@@ -122,7 +124,7 @@ def replace_at(expr, path, new):
         return new
     args = list(expr.args)
     args[path[0]] = replace_at(args[path[0]], path[1:], new)
-    return _rebuild(expr, args)
+    return rebuild(expr, args)
 
 
 def _local(edit, node):
@@ -188,7 +190,7 @@ def apply_edits(tree, edits):
             new = walk(a, child)
             changed |= new is not a
             args.append(new)
-        out = _rebuild(node, args) if changed else node
+        out = rebuild(node, args) if changed else node
         e = local.get(path)
         if e is not None and e.op not in _REMOVE:
             out = _local(e, out)

@@ -27,6 +27,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
+from .edits import rebuild
+
 __all__ = ["MARK_COLOR", "printed_latex", "corrected_views"]
 
 MARK_COLOR = "#b00000"
@@ -79,45 +81,37 @@ def _kind(node):
     return node.func if node.args else None
 
 
-def _rebuild(node, args):
-    if isinstance(node, (sp.Add, sp.Mul, sp.Pow)):
-        return node.func(*args, evaluate=False)
-    return node.func(*args)
+def _keep_in_order(short, long, wrap):
+    """long's arguments with those that are not `short`'s (in order) wrapped; None if short is not a
+    shorter subsequence of long."""
+    out, j = [], 0
+    for x in long:
+        if j < len(short) and _same(short[j], x):
+            out.append(x)
+            j += 1
+        else:
+            out.append(wrap(x))
+    return out if j == len(short) and len(long) > len(short) else None
+
+
+def _args(node, func):
+    return list(node.args) if isinstance(node, func) else [node]
 
 
 def _mark(printed, corrected):
     """The corrected tree with its changes marked (module docstring)."""
     if _same(printed, corrected):
         return corrected
-    if isinstance(corrected, (sp.Add, sp.Mul)):
-        pa = list(printed.args) if isinstance(printed, corrected.func) else [printed]
-        ca = list(corrected.args)
-        # an inserted term or factor: every printed argument is kept, in order
-        kept, j = [], 0
-        for c in ca:
-            if j < len(pa) and _same(pa[j], c):
-                kept.append(c)
-                j += 1
-            else:
-                kept.append(_Mark(c))
-        if j == len(pa) and len(ca) > len(pa):
-            return corrected.func(*kept, evaluate=False)
-    if isinstance(printed, (sp.Add, sp.Mul)) and isinstance(corrected, printed.func) or (
-            isinstance(printed, (sp.Add, sp.Mul)) and not isinstance(corrected, (sp.Add, sp.Mul))):
-        pa = list(printed.args)
-        ca = list(corrected.args) if isinstance(corrected, printed.func) else [corrected]
-        # a dropped term or factor: the corrected arguments are the printed ones with some left out
-        out, j = [], 0
-        for p in pa:
-            if j < len(ca) and _same(p, ca[j]):
-                out.append(p)
-                j += 1
-            else:
-                out.append(_Struck(p))
-        if j == len(ca) and len(pa) > len(ca):
-            return printed.func(*out, evaluate=False)
+    if isinstance(corrected, (sp.Add, sp.Mul)):  # an inserted term or factor
+        kept = _keep_in_order(_args(printed, corrected.func), list(corrected.args), _Mark)
+        if kept is not None:
+            return rebuild(corrected, kept)
+    if isinstance(printed, (sp.Add, sp.Mul)):  # a dropped term or factor, shown struck out
+        kept = _keep_in_order(_args(corrected, printed.func), list(printed.args), _Struck)
+        if kept is not None:
+            return rebuild(printed, kept)
     if _kind(printed) is not None and _kind(printed) == _kind(corrected) and len(printed.args) == len(corrected.args):
-        return _rebuild(corrected, [_mark(p, c) for p, c in zip(printed.args, corrected.args)])
+        return rebuild(corrected, [_mark(p, c) for p, c in zip(printed.args, corrected.args)])
     return _Mark(corrected)
 
 

@@ -72,9 +72,9 @@ def _intro(r):
 
 #: the section's text when the study is not part of the build
 NOT_BUILT = ("Not part of this build (config robustness.in_report: false): the study evaluates every verdict at "
-             "each point of a 2048-point sample, about 0.05 s of CPU per point. `snakemake -j2 robustness` builds "
-             "results/robustness/ alone; with robustness.in_report: true the default build makes it and this report "
-             "carries its table.")
+             "each point of its sample (config robustness.n), which costs more than the rest of the build (its CPU "
+             "time: README, Robustness). `snakemake -j2 robustness` builds results/robustness/ alone; with "
+             "robustness.in_report: true the default build makes it and this report carries its table.")
 HEADING = "Robustness of every verdict over what the paper leaves open"
 
 
