@@ -34,7 +34,9 @@ CAPTION_JOB = {"captions"}  # the captions quote the figures' data and the errat
 ROBUSTNESS_JOBS = {"robustness_chunk", "robustness_merge"}
 FIT_JOBS = {"fit"}
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
+MODEL_ENTRIES_JOB = {"model_entries"}  # Sec. 3 and release entries: from the model alone, not the equation files
 ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "dem_run", "fig5", "check_claims", "all"} | ERRATA_JOBS
+            | MODEL_ENTRIES_JOB
             | SEC3_JOBS | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB | FIT_JOBS)
 
 
@@ -191,9 +193,11 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
     path = work / "paper/equations/eq30.yaml"
     original = path.read_text()
     memo = Memo(str(work / ".snakemake/grainbreak"))
+    impact = (work / "results/errata/impact.json").read_text()
     try:
         for edited, checked in ((original.replace("note: '", "note: '(edited) ", 1), []),
                                 (original.replace("3*u - sqrt(3)*v", "3*u + sqrt(3)*v", 1), ["30/dpsi31_du"])):
+            impact_keys = memo.keys("impact")
             path.write_text(edited)
             r = snakemake(work, "-j2")
             assert r.returncode == 0, r.output[-3000:]
@@ -203,6 +207,15 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
             checks = json.loads((work / "results/errata/checks.json").read_text())
             fresh = audit(str(work / "paper"), str(work / "results/derivation/derivation.json"), None)
             assert checks["entries"] == fresh.entries
+            # the impact: from its memo after the note's edit (same key, same bytes), computed again after
+            # the formula's (the item is now an erratum, with an impact entry)
+            now = json.loads((work / "results/errata/impact.json").read_text())
+            if not checked:
+                assert memo.keys("impact") == impact_keys and len(impact_keys) == 1
+                assert (work / "results/errata/impact.json").read_text() == impact
+            else:
+                assert memo.keys("impact") != impact_keys and len(memo.keys("impact")) == 1
+                assert "30/dpsi31_du" in now["impact"] and "30/dpsi31_du" not in json.loads(impact)["impact"]
         assert not (work / "results/.snakemake").exists()
     finally:
         path.write_text(original)

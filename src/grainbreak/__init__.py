@@ -14,8 +14,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                (parameter studies), manifest (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
                (the equation check), dependencies (which printed equations a reference reads),
-               incremental (per-item cache), latex_view (printed and corrected
-               LaTeX, the change marked); conventions, parameters, sec3,
+               incremental (per-item cache), impact_memo (the impact's memo key), latex_view
+               (printed and corrected LaTeX, the change marked); conventions, parameters, sec3,
                impact, claims, claims_file, release; mechanics, micropolar, mechanics_impact (the
                breakage step and Sec. 3 as mechanics); robustness, robustness_summary (every
                verdict over the unknowns); entry

@@ -41,14 +41,37 @@ rule check_claims:
         "../scripts/check_claims.py"
 
 
+rule model_entries:
+    """The audit entries computed from the model alone (Sec. 3's choices, the breakage step's
+    release): beside the equation checks, and not again when an equation file is edited.
+    """
+    input:
+        derived=rules.derive.output.code,
+        code=code("model_entries.py"),
+    output:
+        "results/errata/model_entries.json",
+    log:
+        "results/logs/model_entries.log",
+    benchmark:
+        "results/benchmarks/rules/model_entries.tsv"
+    conda:
+        "../envs/grainbreak.yaml"
+    params:
+        config=job_config(*MODEL, *FIGURES, "sec3", "solver", sets=figure_sets(config)),
+    script:
+        "../scripts/model_entries.py"
+
+
 rule errata_impact:
-    """Sec. 4 parameter audit and the per-cent impact of every erratum at the paper's sets."""
+    """Sec. 4 parameter audit and the per-cent impact of every erratum at the paper's sets (memoized:
+    an edit of a note re-uses the last result; grainbreak.audit.impact_memo)."""
     input:
         checks="results/errata/checks.json",
         parameters=f"{PAPER}/parameters.yaml",
         symbols=f"{PAPER}/symbols.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
+        model=rules.model_entries.output[0],
         code=code("errata_impact.py"),
     output:
         "results/errata/impact.json",
@@ -59,7 +82,15 @@ rule errata_impact:
     conda:
         "../envs/grainbreak.yaml"
     params:
-        config=job_config(*MODEL, *FIGURES, "sec3", "solver", sets=figure_sets(config)),
+        config=job_config(
+            *MODEL,
+            *FIGURES,
+            "sec3",
+            "solver.rotations",
+            "solver.dmax_over_delta_b",
+            "solver.steps",
+            sets=figure_sets(config),
+        ),
     script:
         "../scripts/errata_impact.py"
 

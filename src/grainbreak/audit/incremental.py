@@ -137,10 +137,7 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
     out.cached = len(wanted) - len(missing)
     out.seconds = time.perf_counter() - t0
     if memo is not None and prune:
-        keep = {k for _, _, k in wanted} | {extra_key}
-        for k in memo.keys("audit"):
-            if k not in keep:
-                memo.remove("audit", k)
+        memo.keep_only("audit", {k for _, _, k in wanted} | {extra_key})
     return out
 
 

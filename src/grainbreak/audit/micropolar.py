@@ -107,13 +107,24 @@ def _ring_monomial(p, q):
     return 2 * sp.gamma(sp.Rational(p + 1, 2)) * sp.gamma(sp.Rational(q + 1, 2)) / sp.gamma(sp.Rational(p + q + 2, 2))
 
 
+_SN, _CS = sp.symbols("_sin _cos")
+
+
+def _ring_poly(expr):
+    """expr, a polynomial in sin, cos of multiples of theta_c, as a polynomial in sin theta_c, cos theta_c."""
+    e = sp.expand(sp.expand_trig(expr)).xreplace({sp.sin(THC): _SN, sp.cos(THC): _CS})
+    return sp.Poly(e, _SN, _CS)
+
+
+def _integrate_poly(poly):
+    """int_0^{2 pi} of a polynomial in sin theta_c, cos theta_c, term by term."""
+    return sp.expand(sum(coef * _ring_monomial(p, q) for (p, q), coef in poly.terms()))
+
+
 def ring_integral(expr):
     """int_0^{2 pi} expr d theta_c for a polynomial in sin, cos of multiples of theta_c: exact, term by
     term (sin^p cos^q integrated in closed form)."""
-    sn, cs = sp.symbols("_sin _cos")
-    e = sp.expand(sp.expand_trig(expr)).xreplace({sp.sin(THC): sn, sp.cos(THC): cs})
-    poly = sp.Poly(e, sn, cs)
-    return sp.expand(sum(coef * _ring_monomial(p, q) for (p, q), coef in poly.terms()))
+    return _integrate_poly(_ring_poly(expr))
 
 
 def _linear_parts(expr, variables):
@@ -135,8 +146,17 @@ def phi_coupling(order=4):
     harmonics = [(sp.Integer(1), sp.Integer(1))] + [(a[k - 1], sp.cos(k * THC)) for k in range(1, order + 1)] + \
         [(b[k - 1], sp.sin(k * THC)) for k in range(1, order + 1)]
 
-    def phi_int(f):  # int Phi f d theta for a trigonometric polynomial f
-        return N / (2 * sp.pi) * sum(w * ring_integral(sp.expand(f * h)) for w, h in harmonics)
+    # int Phi f d theta for a trigonometric polynomial f: f and each harmonic as polynomials in sin, cos
+    # (each harmonic converted once), their products integrated term by term; one integral per f
+    hpolys = [(w, _ring_poly(h)) for w, h in harmonics]
+    seen = {}
+
+    def phi_int(f):
+        f = sp.expand(f)
+        if f not in seen:
+            fp = _ring_poly(f)
+            seen[f] = N / (2 * sp.pi) * sum(w * _integrate_poly(fp * hp) for w, hp in hpolys)
+        return seen[f]
 
     omega = sp.Symbol("omega", real=True)
     du_n = homogeneous_contact(n, 0, "eps_pn", "kappa_p")[0].subs(omega, 0)

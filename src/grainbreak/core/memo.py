@@ -83,6 +83,12 @@ class Memo:
         return sorted(f[:-5] for d in os.listdir(base) for f in os.listdir(os.path.join(base, d))
                       if f.endswith(".json"))
 
+    def keep_only(self, kind, keys) -> None:
+        """Drop the entries of `kind` other than `keys` (a pipeline's memo then holds the current ones)."""
+        for k in self.keys(kind):
+            if k not in keys:
+                self.remove(kind, k)
+
     def remove(self, kind, key) -> None:
         try:
             os.remove(self._path(kind, key))

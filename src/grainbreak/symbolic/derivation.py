@@ -32,7 +32,7 @@ from ..model.stiffness import STIFFNESS
 from .parsing import parse
 from .symbols import S
 
-__all__ = ["Quantity", "Derivation", "derive", "save", "load", "to_record", "dof_symbols", "contact_kinematics",
+__all__ = ["Quantity", "Derivation", "canonical", "derive", "save", "load", "to_record", "dof_symbols", "contact_kinematics",
            "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "Lazy"]
 
 
@@ -57,6 +57,13 @@ class Derivation:
 
     def __getitem__(self, name):
         return self.quantities[name].expr
+
+
+def canonical(expr):
+    """The canonical form of a rational function: sympy's factor (irreducible factors of numerator and
+    denominator, each normalized, common ones cancelled).  It cancels by itself, so a cancel before it
+    changes nothing but the time (it was the slowest step of the derivation: 2.3 of 5.2 s)."""
+    return sp.factor(expr)
 
 
 def dof_symbols():
@@ -134,16 +141,16 @@ def derive(workers: int = 1) -> Derivation:
     for x in (u, v, Delta):
         out.add(f"eq33_d{x}", sp.expand(sp.diff(psi_pre, x)), f"coefficient of d{x} in dW = dpsi", "33")
     # d psi/du = d psi/dv = 0 is linear in (u, v): Cramer's rule (what sympy's solve finds, without its
-    # general machinery; factor(cancel(.)) gives the canonical form either way)
+    # general machinery; canonical(.) gives the canonical form either way)
     grad = [sp.expand(sp.diff(psi_pre, x)) for x in (u, v)]
     (a11, a12), (a21, a22) = ([e.coeff(x) for x in (u, v)] for e in grad)
     b1, b2 = (-e.subs({u: 0, v: 0}) for e in grad)
     det = a11 * a22 - a12 * a21
     sol = {u: (b1 * a22 - a12 * b2) / det, v: (a11 * b2 - b1 * a21) / det}
-    K1e = out.add("K1e", sp.factor(sp.cancel(sol[u] / Delta)), "u / Delta in the elastic stage", "35")
-    K2e = out.add("K2e", sp.factor(sp.cancel(sol[v] / Delta)), "v / Delta in the elastic stage", "35")
+    K1e = out.add("K1e", canonical(sol[u] / Delta), "u / Delta in the elastic stage", "35")
+    K2e = out.add("K2e", canonical(sol[v] / Delta), "v / Delta in the elastic stage", "35")
     F_uv = out.add("F_uv", sp.expand(sp.diff(psi_pre, Delta)), "F as a function of u, v, Delta", "34")
-    out.add("k_pre", sp.factor(sp.cancel(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta)),
+    out.add("k_pre", canonical(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta),
                     "secant stiffness F / Delta of the elastic stage", "34")
     lin = {u: K1e * Delta, v: K2e * Delta}
     # The energy-balance blocks of the choices need only psi_before and lin: with workers > 1 they
@@ -155,7 +162,7 @@ def derive(workers: int = 1) -> Derivation:
     for c in CONTACTS:
         tag = c.name.replace("-", "")
         for kind in ("n", "s"):
-            out.add(f"r{kind}_{tag}", sp.factor(sp.cancel(out[f"du_{kind}_{tag}"].subs(lin) / Delta)),
+            out.add(f"r{kind}_{tag}", canonical(out[f"du_{kind}_{tag}"].subs(lin) / Delta),
                     f"(du)^{kind} of contact {c.name} per unit Delta at equilibrium", "20-21")
 
     # --- does any disc want to rotate? torque = d psi / d omega at the symmetric solution --
@@ -165,7 +172,7 @@ def derive(workers: int = 1) -> Derivation:
     psi_free = sum(contact_energy(c, q, R, "pre").subs(free) for c in CONTACTS)
     for d in (1, 2, 3, 4):
         torque = sp.expand(sp.diff(psi_free, q[d][2]).subs({q[k][2]: 0 for k in (1, 2, 3, 4)})).subs(lin)
-        out.add(f"torque_{d}", sp.factor(sp.cancel(torque / (R * Delta))),
+        out.add(f"torque_{d}", canonical(torque / (R * Delta)),
                 f"d psi / d omega_{d} / (R Delta) at the rotation-free equilibrium (0 = no rotation wanted)",
                 "2.4(1)")
 
@@ -224,12 +231,12 @@ def energy_balance(key, psi_before, lin):
     # Delta into those small expressions (expanding the substituted energy is far slower).
     gap = sp.Poly(sp.expand(psi_after - psi_before), theta)
     a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
-    a1 = sp.factor(sp.cancel(a1.subs(lin) / Delta))
-    a0 = sp.factor(sp.cancel(a0.subs(lin) / Delta**2))
+    a1 = canonical(a1.subs(lin) / Delta)
+    a0 = canonical(a0.subs(lin) / Delta**2)
     res.append((f"theta_quad_a__{key}", sp.factor(a2), "theta^2 coefficient of psi_after - psi_before", "41"))
     res.append((f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41"))
     res.append((f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41"))
-    theta_rad = sp.factor(sp.cancel(-a0 / a2))
+    theta_rad = canonical(-a0 / a2)
     res.append((f"theta_rad__{key}", theta_rad,
                 f"(theta_b / Delta_b)^2 when the linear term vanishes ({choice}, {tension})", "41"))
     if a1 == 0:
@@ -237,7 +244,7 @@ def energy_balance(key, psi_before, lin):
                     f"theta_b from psi_before = psi_after ({choice}, {tension})", "41"))
     # F just after breakage: d psi_after / d Delta at the same u, v (42) = f0 Delta + f1 R theta
     F_after = sp.expand(sp.diff(psi_after, Delta))
-    res.append((f"F_after0__{key}", sp.factor(sp.cancel(F_after.subs(theta, 0).subs(lin) / Delta)),
+    res.append((f"F_after0__{key}", canonical(F_after.subs(theta, 0).subs(lin) / Delta),
                 f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43"))
     res.append((f"F_after_theta__{key}", sp.factor(sp.diff(F_after, theta) / R),
                 f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43"))
