@@ -1,7 +1,8 @@
 rule derive:
     """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
-    and mpmath: the 50-digit reference).  Two threads: the energy-balance blocks of the choices run in
-    parallel (the first job of a cold build, alone at that time).
+    and mpmath: the 50-digit reference).  One thread: with the canonical form taken by factor alone the
+    energy-balance blocks take under a second, and a process pool for them no longer pays; the other
+    core builds the printed closed form meanwhile.
     """
     input:
         code=code("derive.py"),
@@ -17,7 +18,7 @@ rule derive:
     priority: 20  # everything but the printed closed form waits for it
     conda:
         "../envs/grainbreak.yaml"
-    threads: 2
+    threads: 1
     script:
         "../scripts/derive.py"
 
