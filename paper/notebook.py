@@ -117,7 +117,7 @@ print(f"{summary['entries']} items, {summary['equations_covered']} equations cov
 
 # %% [markdown]
 # The errata, with their status and their impact on the numbers (the impact text is the
-# pipeline's own, from `errata_impact`).
+# pipeline's own: `results/errata/impact.json`, from the report's job).
 
 # %%
 NOT_ERRATA = ("consistent", "unverifiable")

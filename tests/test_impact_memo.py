@@ -1,4 +1,4 @@
-"""The impact job's memo (workflow/scripts/errata_impact.py, grainbreak.audit.impact_memo):
+"""The impact's memo (grainbreak.audit.impact_memo; the errata report's job writes impact.json):
 its key holds exactly what the impact is computed from, so that a memoized impact.json is the one a
 computation from nothing gives.  The claim behind the key -- the impact reads only IMPACT_FIELDS of an
 entry -- is tested by computing it with every other field scrambled."""

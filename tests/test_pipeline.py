@@ -24,7 +24,7 @@ TARGETS = ("results/figures/fig5.pdf", "results/figures/fig5.png", "results/deri
            "results/figures/fig6.pdf", "results/figures/fig6.png", "results/figures/fig7.pdf",
            "results/figures/fig7.png",
            "results/errata/errata.json", "results/errata/errata.md", "results/errata/errata.html")
-ERRATA_JOBS = {"check_equations", "errata_impact", "errata_report"}
+ERRATA_JOBS = {"check_equations", "errata_report"}  # the report job writes impact.json too
 SEC3_JOBS = {"sec3_data", "fig6", "fig7"}
 BENCH_JOBS = {"work_precision", "stress_test"}
 STUDY_JOBS = {"study_chunk", "study_merge"}

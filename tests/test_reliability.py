@@ -246,8 +246,8 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
 
 # --- a changed parameter ------------------------------------------------------------------------
 
-MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_impact", "model_entries", "work_precision", "study_chunk",
-              "study_merge", "stress_test"}  # the stress test reads the paper's constants for its sample
+MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_report", "model_entries", "work_precision",
+              "study_chunk", "study_merge", "stress_test"}  # the stress test reads the paper's constants for its sample
 NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations"}
 
 

@@ -62,45 +62,19 @@ rule model_entries:
         "../scripts/model_entries.py"
 
 
-rule errata_impact:
-    """Sec. 4 parameter audit and the per-cent impact of every erratum at the paper's sets (memoized:
-    an edit of a note re-uses the last result; grainbreak.audit.impact_memo)."""
+rule errata_report:
+    """The errata report in three forms, and the impact of every erratum at the paper's sets with the
+    Sec. 4 parameter audit (impact.json: one job, as the report is its one reader; memoized, so that
+    an edit of a note or of the report's code re-uses it: grainbreak.audit.impact_memo).
+    """
     input:
         checks="results/errata/checks.json",
+        claims="results/errata/claims.json",
         parameters=f"{PAPER}/parameters.yaml",
         symbols=f"{PAPER}/symbols.yaml",
         derived=rules.derive.output.code,
         printed=rules.printed_closed_form.output.code,
         model=rules.model_entries.output[0],
-        code=code("errata_impact.py"),
-    output:
-        "results/errata/impact.json",
-    log:
-        "results/logs/errata_impact.log",
-    benchmark:
-        "results/benchmarks/rules/errata_impact.tsv"
-    conda:
-        "../envs/grainbreak.yaml"
-    params:
-        config=job_config(
-            *MODEL,
-            *FIGURES,
-            "sec3",
-            "solver.rotations",
-            "solver.dmax_over_delta_b",
-            "solver.steps",
-            sets=figure_sets(config),
-        ),
-    script:
-        "../scripts/errata_impact.py"
-
-
-rule errata_report:
-    """The errata report in three forms."""
-    input:
-        checks="results/errata/checks.json",
-        claims="results/errata/claims.json",
-        impact="results/errata/impact.json",
         fig5="results/data/fig5.json",
         fig6="results/data/fig6.json",
         fig7="results/data/fig7.json",
@@ -110,6 +84,7 @@ rule errata_report:
         robustness=ROBUSTNESS_REPORT,
         code=code("errata_report.py"),
     output:
+        impact="results/errata/impact.json",
         json="results/errata/errata.json",
         md=report(
             "results/errata/errata.md", caption=caption("errata"), category="Errata"
@@ -123,5 +98,15 @@ rule errata_report:
         "results/benchmarks/rules/errata_report.tsv"
     conda:
         "../envs/grainbreak.yaml"
+    params:
+        config=job_config(
+            *MODEL,
+            *FIGURES,
+            "sec3",
+            "solver.rotations",
+            "solver.dmax_over_delta_b",
+            "solver.steps",
+            sets=figure_sets(config),
+        ),
     script:
         "../scripts/errata_report.py"

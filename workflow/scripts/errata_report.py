@@ -1,21 +1,27 @@
-"""Rule errata_report: results/errata/errata.{json,md,html}."""
+"""Rule errata_report: results/errata/errata.{json,md,html}, and results/errata/impact.json -- the
+impact of every erratum, its one reader being this report -- memoized (grainbreak.audit.impact_memo):
+an edit that changes nothing the impact reads (a note, the report's code, a figure's data) re-uses it."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
 
 from grainbreak.core.jobs import finish, start
 
-start(snakemake)  # the rule's log
+cfg = start(snakemake)  # the rule's log, the impact's part of the config
 
 import json
 
-from grainbreak.core.jsonio import write_json, write_text
+from grainbreak.audit.impact_memo import impact_json
+from grainbreak.core.jsonio import dumps, write_json, write_text
+from grainbreak.core.memo import WORKFLOW_MEMO, Memo
 from grainbreak.outputs import report
 from grainbreak.outputs.report_html import to_html
 from grainbreak.outputs.report_md import to_markdown
 
 checks = json.load(open(snakemake.input.checks))
-impact = json.load(open(snakemake.input.impact))
+impact = impact_json(checks, snakemake.input, cfg, snakemake.params.config, Memo(WORKFLOW_MEMO))
+write_text(snakemake.output.impact, dumps(impact))
+impact = json.loads(dumps(impact))  # as the file holds it (sorted keys)
 for e in checks["entries"]:
     key = f"{e['id']}/{e['item']}"
     e["impact"] = impact["impact"].get(key)
