@@ -57,18 +57,22 @@ def test_impact_key_keeps_notes_out_and_everything_else_in(clean_build, tmp_path
     entries = json.loads((work / "results/errata/checks.json").read_text())["entries"]
     f = tmp_path / "input.py"
     f.write_text("x = 1\n")
-    key = impact_key(entries, [f], "{}")
+    key = impact_key(entries, {"model": f}, "{}")
     noted = copy.deepcopy(entries)
     noted[0]["note"] += " (edited)"
     noted[1]["evidence"] = "other words"
-    assert impact_key(noted, [f], "{}") == key
+    assert impact_key(noted, {"model": f}, "{}") == key
     restated = copy.deepcopy(entries)
     restated[0]["status"] = "typo" if restated[0]["status"] != "typo" else "consistent"
-    assert impact_key(restated, [f], "{}") != key
+    assert impact_key(restated, {"model": f}, "{}") != key
     recorrected = copy.deepcopy(entries)
     recorrected[0]["corrected"] = "lhs = 1"
-    assert impact_key(recorrected, [f], "{}") != key
-    assert impact_key(entries[1:], [f], "{}") != key
-    assert impact_key(entries, [f], '{"choices": {}}') != key
+    assert impact_key(recorrected, {"model": f}, "{}") != key
+    assert impact_key(entries[1:], {"model": f}, "{}") != key
+    assert impact_key(entries, {"model": f}, '{"choices": {}}') != key
+    moved = tmp_path / "elsewhere" / "input.py"
+    moved.parent.mkdir()
+    moved.write_text("x = 1\n")
+    assert impact_key(entries, {"model": moved}, "{}") == key  # where the checkout is does not enter
     f.write_text("x = 2\n")
-    assert impact_key(entries, [f], "{}") != key
+    assert impact_key(entries, {"model": f}, "{}") != key

@@ -65,13 +65,21 @@ def fresh_copy(tmp):
     return work
 
 
+def _mtime(path):
+    """A file's mtime (ns), None while it does not exist (Snakemake removes a job's outputs before it runs)."""
+    try:
+        return path.stat().st_mtime_ns
+    except FileNotFoundError:
+        return None
+
+
 def snakemake(cwd, *args, trace=None, watch=None):
     """Run `snakemake -j2 ARGS` in cwd: (wall s, CPU s of the process tree, jobs run, s until `watch`
     (a file) was rewritten or None)."""
     env = dict(os.environ)
     if trace:
         env["GRAINBREAK_TRACE"] = str(trace)
-    before = (cwd / watch).stat().st_mtime_ns if watch and (cwd / watch).exists() else None
+    before = _mtime(cwd / watch) if watch else None
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     log = tempfile.TemporaryFile(mode="w+")  # not a pipe: a full pipe would block snakemake
@@ -79,7 +87,7 @@ def snakemake(cwd, *args, trace=None, watch=None):
                          env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
     seen = None
     while p.poll() is None:
-        if watch and seen is None and (cwd / watch).exists() and (cwd / watch).stat().st_mtime_ns != before:
+        if watch and seen is None and _mtime(cwd / watch) not in (None, before):
             seen = time.perf_counter() - t
         time.sleep(0.01)
     dt = time.perf_counter() - t
@@ -91,7 +99,7 @@ def snakemake(cwd, *args, trace=None, watch=None):
     ru2 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (ru2.ru_utime - ru.ru_utime) + (ru2.ru_stime - ru.ru_stime)
     jobs = sorted(json.loads(f.read_text())["job"] for f in Path(trace).glob("*.json")) if trace else []
-    if watch and seen is None and (cwd / watch).stat().st_mtime_ns != before:
+    if watch and seen is None and _mtime(cwd / watch) not in (None, before):
         seen = dt
     return dt, cpu, jobs, seen
 

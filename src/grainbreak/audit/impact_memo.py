@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 
 from ..core.memo import Memo, digest, file_digest
-from ..generated.keys import code_files
+from ..generated.keys import code_files, inputs_key
 
 __all__ = ["IMPACT_FIELDS", "IMPACT_INPUTS", "impact_key", "impact_json"]
 
@@ -21,14 +21,14 @@ IMPACT_FIELDS = ("id", "item", "status", "corrected", "changes_figure", "impact"
 IMPACT_INPUTS = ("parameters", "symbols", "derived", "printed", "model")
 
 
-def impact_key(entries, paths, config: str) -> str:
-    """The key: the IMPACT_FIELDS of the entries of checks.json, in order; the bytes of the files
-    `paths` (IMPACT_INPUTS) and of every source file of this module's import closure (the impact's
-    code, the lazy imports of `impact_json` included); and the job's config (its params string)."""
+def impact_key(entries, files: dict, config: str) -> str:
+    """The key: the IMPACT_FIELDS of the entries of checks.json, in order; the bytes of the input files
+    `files` ({name: path}, IMPACT_INPUTS) and of every source file of this module's import closure (the
+    impact's code, the lazy imports of `impact_json` included; inputs_key: base names and bytes); and the
+    job's config (its params string).  Nothing in it depends on where the checkout is."""
     fields = [{k: e.get(k) for k in IMPACT_FIELDS} for e in entries]
-    files = sorted(map(str, paths)) + code_files([__name__])
     return digest("impact", json.dumps(fields, sort_keys=True, default=str), config,
-                  *[f"{p}:{file_digest(p)}" for p in files])
+                  inputs_key(code_files([__name__])), *[f"{k}:{file_digest(files[k])}" for k in sorted(files)])
 
 
 def impact_json(checks: dict, inputs, cfg: dict, config: str, memo: Memo | None) -> dict:
@@ -36,7 +36,7 @@ def impact_json(checks: dict, inputs, cfg: dict, config: str, memo: Memo | None)
     parameter entries and the model entries after them, the summary at the paper's sets.  inputs: the
     job's named input files (IMPACT_INPUTS); cfg: the job's config and `config` its params string.
     From the memo when the key is there (memo None: always computed); the memo keeps the current key."""
-    key = impact_key(checks["entries"], [getattr(inputs, k) for k in IMPACT_INPUTS], config)
+    key = impact_key(checks["entries"], {k: getattr(inputs, k) for k in IMPACT_INPUTS}, config)
     out = memo.get("impact", key) if memo is not None else None
     if out is None:
         out = json.loads(json.dumps(_compute(checks, inputs, cfg)))  # what the memo gives back (JSON types)
