@@ -52,7 +52,7 @@ rule stress_test:
         "results/benchmarks/rules/stress_test.tsv"
     conda:
         "../envs/grainbreak.yaml"
-    threads: 2
+    threads: 1 if config["benchmarks"]["stress_test_n"] <= STRESS_TEST_ONE_CORE_N else 2
     params:
         config=job_config(
             *MODEL,

@@ -135,6 +135,9 @@ def eq_file(eid):
     return f"{PAPER}/equations/eq{int(eid):02d}.yaml"
 
 
+#: up to this many random sets the stress test runs on one core (a few seconds), beside the other
+#: jobs; a larger one takes two (a two-thread job waits until both cores of -j2 are free)
+STRESS_TEST_ONE_CORE_N = 5000
 STUDIES = sorted(config["studies"])
 FITS = sorted(config["fits"])
 for (
