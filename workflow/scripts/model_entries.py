@@ -1,7 +1,7 @@
 """Rule model_entries: the audit entries computed from the model alone -- Sec. 3's choices
 (grainbreak.audit.sec3) and the breakage step's release (grainbreak.audit.release) -- apart from the
 equation checks, so that they run beside check_equations and an edit of paper/equations/ does not
-compute them again (the impact job adds them to impact.json)."""
+compute them again (the errata report's job appends them to impact.json's extra entries)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak

@@ -1,7 +1,7 @@
 """The breakage step and Sec. 3 checked against mechanics, not only against algebra (sympy, from the
 derivation; run by the equation-check job, no configuration): entries whose evidence is computed
 here, and whose numbers at the paper's parameter sets are the `impact` that
-grainbreak.audit.mechanics_impact attaches in the impact job.
+grainbreak.audit.mechanics_impact attaches where the impact is computed (the errata report's job).
 
 * (42)/equilibrium: the state after breakage is not an equilibrium; F_after/F_b = 1/alpha by construction;
 * (40)/dissipation: psi_before = psi_after at fixed Delta is zero dissipation; psi_after is smallest at
@@ -77,7 +77,8 @@ def elastic_stage_facts(d):
 
 def mechanics_entries(d) -> list:
     """The mechanics entries (module docstring) from the derivation's expressions `d`: (42)/equilibrium,
-    (40)/dissipation, (51)/elastic_stage, (11) and (12)/general_Phi; their impact is attached in the impact job."""
+    (40)/dissipation, (51)/elastic_stage, (11) and (12)/general_Phi; their impact is attached with the
+    impact of the errata (the errata report's job)."""
     out = []
     eq = equilibrium_facts(d)
     out.append(make_entry(
