@@ -107,7 +107,7 @@ KILL_POINTS = [
     (None, 0.3),               # just after the first job started
     ("@results/derivation/derivation.json", 0.0),  # inside the derivation, its first output just written
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
-    ("stress_test", 1.0),      # a job with a process pool of its own
+    ("stress_test", 1.0),      # the 50-digit references (one process at the default size, a pool above 5000 sets)
     ("notebook", 1.5),         # a job with a Jupyter kernel
     # a job between two of its outputs: the notebook written, its HTML not yet (jobs end without
     # tearing the interpreter down, so a kill rarely finds written outputs of an unfinished job by chance)

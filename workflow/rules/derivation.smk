@@ -1,8 +1,8 @@
 rule derive:
     """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
-    and mpmath: the 50-digit reference).  One thread: with the canonical form taken by factor alone the
-    energy-balance blocks take under a second, and a process pool for them no longer pays; the other
-    core builds the printed closed form meanwhile.
+    and mpmath: the 50-digit reference).  One thread (with the canonical form taken by factor alone, a
+    process pool for the energy-balance blocks no longer paid): the other core builds the printed
+    closed form, the curve fit and the DEM run meanwhile.
     """
     input:
         code=code("derive.py"),

@@ -1,5 +1,5 @@
 """Rule derive: the sympy derivation -> artefact JSON + LaTeX + the generated numerical modules (numpy,
-and mpmath: the 50-digit reference); the derivation's choice blocks on the rule's threads."""
+and mpmath: the 50-digit reference)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -11,7 +11,7 @@ start(snakemake)  # the rule's log
 from grainbreak.generated.keys import derivation_inputs, inputs_key
 from grainbreak.symbolic import codegen, derivation
 
-der = derivation.derive(workers=snakemake.threads)
+der = derivation.derive()
 derivation.save(der, snakemake.output.json, snakemake.output.tex)
 codegen.generate_both(snakemake.output.json, snakemake.output.code, snakemake.output.mp,
                       key=inputs_key(derivation_inputs()))

@@ -21,7 +21,6 @@ from grainbreak.outputs.report_md import to_markdown
 checks = json.load(open(snakemake.input.checks))
 impact = impact_json(checks, snakemake.input, cfg, snakemake.params.config, Memo(WORKFLOW_MEMO))
 write_text(snakemake.output.impact, dumps(impact))
-impact = json.loads(dumps(impact))  # as the file holds it (sorted keys)
 for e in checks["entries"]:
     key = f"{e['id']}/{e['item']}"
     e["impact"] = impact["impact"].get(key)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 
+from ..core.jsonio import dumps
 from ..core.memo import Memo, digest, file_digest
 from ..generated.keys import code_files, inputs_key
 
@@ -35,11 +36,12 @@ def impact_json(checks: dict, inputs, cfg: dict, config: str, memo: Memo | None)
     """impact.json's content for checks.json `checks`: the impact of every erratum, the Sec. 4
     parameter entries and the model entries after them, the summary at the paper's sets.  inputs: the
     job's named input files (IMPACT_INPUTS); cfg: the job's config and `config` its params string.
-    From the memo when the key is there (memo None: always computed); the memo keeps the current key."""
+    JSON types, keys sorted (as impact.json holds it), from the memo when the key is there (memo None:
+    always computed); the memo keeps the current key."""
     key = impact_key(checks["entries"], {k: getattr(inputs, k) for k in IMPACT_INPUTS}, config)
     out = memo.get("impact", key) if memo is not None else None
     if out is None:
-        out = json.loads(json.dumps(_compute(checks, inputs, cfg)))  # what the memo gives back (JSON types)
+        out = json.loads(dumps(_compute(checks, inputs, cfg)))  # as the file and the memo hold it (sorted keys)
         if memo is not None:
             memo.put("impact", key, out)
     if memo is not None:

@@ -18,8 +18,6 @@ and LaTeX) and `grainbreak.codegen` turns it into sympy-free numerical code.
 from __future__ import annotations
 
 import json
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -32,8 +30,9 @@ from ..model.stiffness import STIFFNESS
 from .parsing import parse
 from .symbols import S
 
-__all__ = ["Quantity", "Derivation", "canonical", "derive", "save", "load", "to_record", "dof_symbols", "contact_kinematics",
-           "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY", "BROKEN_CONTACT_TENSION", "Lazy"]
+__all__ = ["Quantity", "Derivation", "canonical", "derive", "save", "load", "to_record", "dof_symbols",
+           "contact_kinematics", "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY",
+           "BROKEN_CONTACT_TENSION", "Lazy"]
 
 
 @dataclass
@@ -116,9 +115,8 @@ def symmetric_kinematics(q):
     return sub
 
 
-def derive(workers: int = 1) -> Derivation:
-    """The derivation (module docstring).  workers > 1: the energy-balance blocks of the choices in
-    that many processes (the same quantities, in the same order)."""
+def derive() -> Derivation:
+    """The derivation (module docstring)."""
     out = Derivation()
     R, Delta, u, v, theta = S("R"), S("Delta"), S("u"), S("v"), S("theta")
     q = dof_symbols()
@@ -153,12 +151,7 @@ def derive(workers: int = 1) -> Derivation:
     out.add("k_pre", canonical(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta),
                     "secant stiffness F / Delta of the elastic stage", "34")
     lin = {u: K1e * Delta, v: K2e * Delta}
-    # The energy-balance blocks of the choices need only psi_before and lin: with workers > 1 they
-    # start now, in other processes, while this one goes on (the same quantities, added in order).
     psi_before = sp.expand(psi_pre)
-    keys = [(choice, tension) for choice in THETA_B_ENERGY for tension in BROKEN_CONTACT_TENSION]
-    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) if workers > 1 else None
-    blocks = [pool.submit(energy_balance, k, psi_before, lin) for k in keys] if pool else None
     for c in CONTACTS:
         tag = c.name.replace("-", "")
         for kind in ("n", "s"):
@@ -186,11 +179,8 @@ def derive(workers: int = 1) -> Derivation:
 
     # --- energy balance at breakage (38)-(41), one block per choice --------------------
     out.add("psi_before", psi_before, "free energy just before breakage (u, v, Delta)", "39")
-    blocks = [b.result() for b in blocks] if pool else [energy_balance(k, psi_before, lin) for k in keys]
-    if pool:
-        pool.shutdown()
-    for quantities in blocks:
-        for args in quantities:
+    for key in ((choice, tension) for choice in THETA_B_ENERGY for tension in BROKEN_CONTACT_TENSION):
+        for args in energy_balance(key, psi_before, lin):
             out.add(*args)
     return out
 
