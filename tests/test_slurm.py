@@ -13,12 +13,14 @@ While it runs, one study-chunk job is cancelled with `scancel`.  Asserted:
   (the session's clean build plus the extra study, built locally).
 
 The cluster is torn down (daemons stopped by PID) even when the test fails; each subprocess has a
-timeout, so a hang fails the test.  Needs root on Debian (apt-get); skipped otherwise, with the reason.
+timeout, so a hang fails the test.  Needs root on Debian (apt-get) and the SLURM executor plugin
+(environment-slurm.lock); skipped otherwise, with the reason (a missing plugin fails under .ci/run).
 Deselect locally with `-m "not slurm"`.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import re
@@ -49,6 +51,11 @@ CANCEL_RULE, CANCEL_STUDY = "study_chunk", "slurm_chunks"
 
 
 def _skip_reason():
+    if importlib.util.find_spec("snakemake_executor_plugin_slurm") is None:
+        reason = "the SLURM executor plugin is not installed: pip install -r environment-slurm.lock"
+        if os.environ.get("GRAINBREAK_CI"):  # .ci/run installs it: missing there is a failure
+            pytest.fail(reason)
+        return reason
     if not sys.platform.startswith("linux"):
         return "a local SLURM cluster needs Linux"
     if os.geteuid() != 0:

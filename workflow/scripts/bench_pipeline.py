@@ -8,7 +8,8 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     recorded by grainbreak.core.jobs under GRAINBREAK_TRACE), the critical path of the DAG (the
     longest chain of job wall times: the build time with unlimited cores), the CPU time summed over
     the jobs and over the whole process tree (Snakemake included);
-  * no-op: `snakemake -j2` with nothing to do;
+  * no-op: `snakemake -j2` with nothing to do (Snakemake's start-up is most of it, and it imports every
+    installed executor plugin: the file records which are installed);
   * edit one equation, twice: a `note:` of paper/equations/eq30.yaml changed (the issue's example),
     then a formula of it (a sign of its first item): the jobs that run again, the items the audit
     checks again (the others come from its per-item cache, grainbreak.audit.incremental), the time
@@ -23,8 +24,10 @@ byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
 import argparse
 import ast
 import csv
+import importlib.metadata
 import json
 import os
+import pkgutil
 import re
 import resource
 import shutil
@@ -242,6 +245,10 @@ def main():
                       set(last["edit_fig6_script"]["jobs"]) == {"fig6", "notebook", "site", "manifest"}},
         "load_average_before": [r["load_before"] for r in reps],
         "cores": os.cpu_count(), "python": sys.version.split()[0],
+        # Snakemake imports every installed executor plugin at each start: the no-op depends on them
+        # (environment.lock has none; environment-slurm.lock adds the SLURM ones, about 0.25 s)
+        "snakemake": importlib.metadata.version("snakemake"),
+        "executor_plugins": sorted(m.name for m in pkgutil.iter_modules() if m.name.startswith("snakemake_executor_plugin_")),
         "slurm_conf": ("SLURM installed but unconfigured: SLURM_CONF set to a refusing cluster (grainbreak.core.slurm)"
                        if slurm else "left as it is"),
     }

@@ -8,7 +8,7 @@ rule study_chunk), each SLURM job's run time as squeue reports it, and the speed
     python3 workflow/slurm/local_cluster.py up && eval "$(python3 workflow/slurm/local_cluster.py env)"
     python workflow/slurm/scale_example.py                 # config/scale_example.yaml; ~5 min on 2 cores
 
-Run it with the venv's python (snakemake and the SLURM plugin from environment.lock) where `sinfo` reaches
+Run it with the venv's python (snakemake and the SLURM plugin from environment-slurm.lock) where `sinfo` reaches
 a cluster.  On a real cluster, give --workdir on the shared file system (the default is a temporary
 directory) and set the partition in workflow/profiles/slurm/config.yaml.  The serial run is the local
 executor with --cores 1: the same jobs, one at a time, on one core.  Bad input or no cluster: one line,
@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
+import importlib.util
 import json
 import os
 import platform
@@ -145,6 +146,9 @@ def main(argv=None) -> int:
         chunks = spec.get("chunks", 1) if isinstance(spec, dict) else None
         if not isinstance(chunks, int) or isinstance(chunks, bool) or chunks < 2:
             raise Refused(f"--configfile {a.configfile}: studies.{study}.chunks must be a whole number >= 2")
+        if importlib.util.find_spec("snakemake_executor_plugin_slurm") is None:
+            raise Refused("the SLURM executor plugin is not installed in this Python "
+                          f"({sys.executable}): pip install -r environment-slurm.lock")
         try:
             si = subprocess.run(["sinfo", "-h", "-o", "%P|%c|%m|%D|%T"], capture_output=True, text=True, timeout=30)
         except (OSError, subprocess.TimeoutExpired) as exc:

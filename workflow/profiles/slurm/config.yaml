@@ -1,7 +1,8 @@
 # The same workflow on a SLURM cluster (README, "Outgrowing one machine"):
 #   snakemake --workflow-profile workflow/profiles/slurm
 # from the login node, in a checkout on the cluster's shared file system, with the pinned venv
-# (environment.lock has snakemake-executor-plugin-slurm and its jobstep plugin).  Snakemake itself stays
+# (pip install -r environment-slurm.lock: environment.lock plus snakemake-executor-plugin-slurm and its
+# jobstep plugin).  Snakemake itself stays
 # on the login node and submits every job (`all` aside, which runs nothing) with sbatch; each study chunk
 # (rule study_chunk) is one cluster job, so raise a study's `chunks:` to spread a big sweep over more jobs.
 # Tested against the one-node cluster of workflow/slurm/local_cluster.py (tests/test_slurm.py).
