@@ -18,6 +18,7 @@ from grainbreak.audit.claims_file import load_claims
 from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
 from grainbreak.core.imports import SRC, closure
 from grainbreak.core.memo import WORKFLOW_MEMO, Memo, digest, file_digest, tree_digest
+from grainbreak.core.ratelimit import rate_limit_off
 from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
 from grainbreak.paper.files import PRINTED_USED, validate_paper
@@ -210,3 +211,10 @@ def robustness_chunks(wildcards):
 ROBUSTNESS_SAMPLE = tuple(
     f"robustness.{k}" for k in ("n", "design", "seed", "chunks", "box")
 )
+
+
+# Snakemake's job rate limiter (default 100 jobs/s) keeps a local run alive up to a second after its
+# last job and re-runs the job selection once a second while jobs wait for a core; a local run starts
+# at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).
+onstart:
+    rate_limit_off(workflow)

@@ -163,6 +163,26 @@ def traces(trace):
     return {json.loads(f.read_text())["job"]: json.loads(f.read_text()).get("cpu_s") for f in Path(trace).glob("*.json")}
 
 
+def timeline(trace, t0, total, cores=2):
+    """When each job's process ran (s after the build started at epoch t0), and what the job-less time
+    costs: the cores idle while fewer than `cores` job processes ran (Snakemake's own start-up, the gaps
+    between a job's end and the next one's start, the tail of the DAG)."""
+    spans = {}
+    for f in Path(trace).glob("*.json"):
+        r = json.loads(f.read_text())
+        if r.get("started") is not None:
+            spans[r["job"]] = (round(r["started"] - t0, 3), round(r["ended"] - t0, 3))
+    edges = sorted([(a, 1) for a, _ in spans.values()] + [(b, -1) for _, b in spans.values()])
+    idle, running, last = 0.0, 0, 0.0
+    for t, step in edges:
+        idle += max(0, cores - running) * (t - last)
+        running, last = running + step, t
+    idle += cores * max(0.0, total - last)
+    return {"jobs": dict(sorted(spans.items(), key=lambda kv: kv[1])), "idle_core_s": round(idle, 3),
+            "first_job_s": min((a for a, _ in spans.values()), default=None),
+            "after_last_job_s": round(total - max((b for _, b in spans.values()), default=0.0), 3)}
+
+
 def spread(values):
     v = sorted(values)
     return {"runs_s": [round(x, 3) for x in values], "min_s": round(v[0], 3), "median_s": round(statistics.median(v), 3),
@@ -174,13 +194,15 @@ def one_repeat(tmp, k):
     needs = dag(work)
     rec = {"load_before": {}}
     rec["load_before"]["cold"] = os.getloadavg()
+    t0 = time.time()
     cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
     wall = rule_benchmarks(work / "results")
     cpu = traces(Path(tmp) / f"trace-cold-{k}")
     rec["cold"] = {"s": cold, "jobs": cold_jobs, "process_tree_cpu_s": round(cold_cpu, 3),
                    "jobs_cpu_s": round(sum(v for v in cpu.values() if v), 3),
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
-                   "critical_path": critical_path(needs, wall)}
+                   "critical_path": critical_path(needs, wall),
+                   "timeline": timeline(Path(tmp) / f"trace-cold-{k}", t0, cold)}
     noops = []
     for i in range(3):
         rec["load_before"][f"noop{i}"] = os.getloadavg()
@@ -232,6 +254,8 @@ def main():
         "about": __doc__.split("\n\n")[0],
         "targets": TARGETS,
         "cold_build": {**cold, "jobs": last["cold"]["jobs"], "critical_path": last["cold"]["critical_path"],
+                       "timeline": last["cold"]["timeline"],
+                       "idle_core_s": [r["cold"]["timeline"]["idle_core_s"] for r in reps],
                        "cpu_s": {"jobs_sum": [r["cold"]["jobs_cpu_s"] for r in reps],
                                  "process_tree": [r["cold"]["process_tree_cpu_s"] for r in reps]},
                        "per_job": dict(sorted(per_job.items(), key=lambda kv: -(kv[1]["cpu_s"] or 0)))},

@@ -87,6 +87,19 @@ def one_line_errors(log):
     return hook
 
 
+def _process_started():
+    """Wall clock (s since the epoch) at which this process started, to 10 ms (Linux: its start in clock
+    ticks since boot, against the boot-time clock; psutil's create_time is off by up to a second, since
+    the boot time it adds is whole seconds); None elsewhere."""
+    try:
+        with open("/proc/self/stat") as fh:
+            ticks = int(fh.read().rsplit(")", 1)[1].split()[19])
+        age = time.clock_gettime(time.CLOCK_BOOTTIME) - ticks / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError, AttributeError):
+        return None
+    return round(time.time() - age, 3)
+
+
 def start(snakemake) -> dict:
     """Redirect stderr to the rule's log and return the job's configuration (a dict)."""
     sys.stderr = open(snakemake.log[0], "w")
@@ -107,6 +120,8 @@ def start(snakemake) -> dict:
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
                            "config_reads": sorted(reads),
+                           # wall clock (s since the epoch): the process's start and the record's writing
+                           "started": _process_started(), "ended": round(time.time(), 3),
                            "cpu_s": round(t.user + t.system + t.children_user + t.children_system, 3)},
                           fh, indent=1, sort_keys=True)
 
