@@ -192,6 +192,49 @@ def test_code_inputs_follow_every_import():
     assert "grainbreak.symbolic.derivation" not in mods  # and nothing it does not import
 
 
+def test_code_inputs_find_imports_in_every_kind_of_block(tmp_path):
+    """Imports nested in if/try/except/finally/with/for/while/match/function/class bodies all count
+    (the helper visits statements only, not expressions); a string that mentions an import does not."""
+    from grainbreak.core.imports import imports_of
+
+    pkg = tmp_path / "grainbreak"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    names = [f"m{i}" for i in range(12)]
+    for n in names + ["never"]:
+        (pkg / f"{n}.py").write_text("")
+    (tmp_path / "script.py").write_text("""\
+import grainbreak.m0
+if x:
+    import grainbreak.m1
+else:
+    from grainbreak import m2
+try:
+    from grainbreak.m3 import y
+except ImportError:
+    import grainbreak.m4
+finally:
+    import grainbreak.m5
+with open(f) as fh:
+    import grainbreak.m6
+for i in r:
+    import grainbreak.m7
+while c:
+    import grainbreak.m8
+match v:
+    case 1:
+        import grainbreak.m9
+def f():
+    import grainbreak.m10
+class K:
+    def g(self):
+        from grainbreak import m11
+s = "import grainbreak.never"
+""")
+    mods = imports_of(str(tmp_path / "script.py"), src=str(tmp_path))
+    assert mods == sorted(["grainbreak"] + [f"grainbreak.{n}" for n in names]), mods
+
+
 def test_public_objects_are_documented():
     missing = []
     for path in _sources():

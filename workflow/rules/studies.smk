@@ -14,7 +14,6 @@ rule study_chunk:
         "results/benchmarks/rules/studies/{study}_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
-    priority: -1  # only the page shows the studies: they fill the cores at the end of a cold build
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -48,6 +47,9 @@ rule study_merge:
         "results/logs/studies/{study}_merge.log",
     benchmark:
         "results/benchmarks/rules/studies/{study}_merge.tsv"
+    # only the page shows the studies: their merges fill the cores at the end of a cold build.  The
+    # chunks keep the default priority, so that a chunked study's merge is ready with the others and
+    # is not the build's last job (measured: about 1 s of a cold build with one core idle)
     priority: -1
     conda:
         "../envs/grainbreak.yaml"

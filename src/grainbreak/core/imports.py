@@ -43,6 +43,7 @@ def module_name(path: str, src: str = SRC) -> str:
     return ".".join(parts)
 
 
+@lru_cache(maxsize=None)
 def _lazy_table(init_path: str) -> dict:
     """name -> submodule of a package's `exports(__name__, {...})` call (empty if none)."""
     tree = ast.parse(open(init_path).read(), init_path)
@@ -52,6 +53,18 @@ def _lazy_table(init_path: str) -> dict:
             table = ast.literal_eval(node.args[1])
             return {n: mod for mod, names in table.items() for n in names}
     return {}
+
+
+def _statements(body):
+    """Every statement of a body, nested ones included (if/for/while/with/try/match bodies, function
+    and class bodies), without visiting expressions: an import is a statement, and the expressions
+    are most of a tree's nodes (walking them was most of the time of a cold workflow parse)."""
+    for node in body:
+        yield node
+        for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+            sub = getattr(node, field, None)
+            if isinstance(sub, list):
+                yield from _statements(sub)
 
 
 def _parents(name: str) -> list[str]:
@@ -73,7 +86,7 @@ def _direct(path: str, src: str) -> tuple:
             out.add(mod)
             out.update(p for p in _parents(mod) if module_file(p, src))
 
-    for node in ast.walk(tree):
+    for node in _statements(tree.body):
         if isinstance(node, ast.Import):
             for a in node.names:
                 add(a.name)

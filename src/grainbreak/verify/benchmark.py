@@ -27,9 +27,11 @@ __all__ = ["STEPS", "median_time", "reference", "ref_curve", "work_precision", "
 STEPS = (5, 10, 20, 50, 100, 200, 500)
 
 
-def median_time(fn, repeats=7, min_time=0.02):
-    """Median wall time of one call of fn (warm: one call first; each sample loops >= min_time)."""
-    fn()
+def median_time(fn, repeats=7, min_time=0.02, warm=False):
+    """Median wall time of one call of fn (warm: one call first, unless the caller has just made that
+    very call -- warm=True; each sample loops >= min_time)."""
+    if not warm:
+        fn()
     samples = []
     for _ in range(repeats):
         n, t0 = 0, time.perf_counter()
@@ -104,8 +106,9 @@ def work_precision(p, choices, mpmod, derived_mod, dmax_over=1.5, repeats=5):
     add("event-driven path", "exact events", t, ev.breakage["Delta_b"], ev.breakage["F_b"], ev.breakage["F_after"],
         *_piecewise(ev.Delta_push, ev.F))
     for n in STEPS:
-        cv = solve(p, dmax=dmax, steps=n, rotations="locked")
-        t = median_time(lambda: solve(p, dmax=dmax, steps=n, rotations="locked"), max(2, repeats // 2), 0.0)
+        cv = solve(p, dmax=dmax, steps=n, rotations="locked")  # the accuracy run is the warm-up call
+        t = median_time(lambda: solve(p, dmax=dmax, steps=n, rotations="locked"), max(2, repeats // 2), 0.0,
+                        warm=True)
         add("fixed-step Newton", f"steps={n}", t, cv.breakage["Delta_b"], cv.breakage["F_b"], cv.breakage["F_after"],
             *_piecewise(cv.Delta_push, cv.F))
     return ref, rows
