@@ -3,11 +3,13 @@
     python workflow/scripts/bench_pipeline.py [--repeat N] [--out results/benchmarks/pipeline.json]
 
 Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/) and times
-  * cold: the full build `snakemake -j2`, with every job's wall time (its Snakemake benchmark: file,
-    results/benchmarks/rules/) and CPU time (user + system of the job's process and its children,
-    recorded by grainbreak.core.jobs under GRAINBREAK_TRACE), the critical path of the DAG (the
-    longest chain of job wall times: the build time with unlimited cores), the CPU time summed over
-    the jobs and over the whole process tree (Snakemake included);
+  * cold: the full build `snakemake -j2` (the user's command, nothing added), with every job's wall
+    time (from its process's start to its end) and CPU time (user + system of the job's process and
+    its children), both recorded by grainbreak.core.jobs under GRAINBREAK_TRACE; the timeline (when
+    each job ran, the core-seconds with no job on them); the critical path of the DAG (the longest
+    chain of job wall times: the build time with unlimited cores); the CPU time summed over the jobs
+    and over the whole process tree (Snakemake included).  Each rule's Snakemake benchmark: file
+    (results/benchmarks/rules/) has its sampled figures too;
   * no-op: `snakemake -j2` with nothing to do (Snakemake's start-up is most of it, and it imports every
     installed executor plugin: the file records which are installed);
   * edit one equation, twice: a `note:` of paper/equations/eq30.yaml changed (the issue's example),
@@ -22,8 +24,6 @@ byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
 """
 
 import argparse
-import ast
-import csv
 import importlib.metadata
 import json
 import os
@@ -86,7 +86,7 @@ def snakemake(cwd, *args, trace=None, watch=None):
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     log = tempfile.TemporaryFile(mode="w+")  # not a pipe: a full pipe would block snakemake
-    p = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", "--benchmark-extended", *args], cwd=cwd,
+    p = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", *args], cwd=cwd,
                          env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
     seen = None
     while p.poll() is None:
@@ -131,18 +131,6 @@ def dag(cwd):
     made_by = {f: job_name(j["rule"], j["wildcards"]) for j in jobs for f in j["output"]}
     return {job_name(j["rule"], j["wildcards"]): sorted({made_by[f] for f in j["input"] if f in made_by})
             for j in jobs}
-
-
-def rule_benchmarks(results):
-    """{job: wall s} from the benchmark: files (--benchmark-extended: rule and wildcards recorded)."""
-    out = {}
-    for f in (results / "benchmarks" / "rules").rglob("*.tsv"):
-        with open(f) as fh:
-            for row in csv.DictReader(fh, delimiter="\t"):
-                text = row.get("wildcards") or ""
-                wc = ast.literal_eval(text) if text.startswith("{") else {}
-                out[job_name(row["rule_name"], wc)] = float(row["s"])
-    return out
 
 
 def critical_path(needs, wall):
@@ -196,13 +184,14 @@ def one_repeat(tmp, k):
     rec["load_before"]["cold"] = os.getloadavg()
     t0 = time.time()
     cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
-    wall = rule_benchmarks(work / "results")
     cpu = traces(Path(tmp) / f"trace-cold-{k}")
+    spans = timeline(Path(tmp) / f"trace-cold-{k}", t0, cold)
+    wall = {j: b - a for j, (a, b) in spans["jobs"].items()}
     rec["cold"] = {"s": cold, "jobs": cold_jobs, "process_tree_cpu_s": round(cold_cpu, 3),
                    "jobs_cpu_s": round(sum(v for v in cpu.values() if v), 3),
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
                    "critical_path": critical_path(needs, wall),
-                   "timeline": timeline(Path(tmp) / f"trace-cold-{k}", t0, cold)}
+                   "timeline": spans}
     noops = []
     for i in range(3):
         rec["load_before"][f"noop{i}"] = os.getloadavg()
