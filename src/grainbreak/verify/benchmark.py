@@ -152,12 +152,15 @@ def fixed_step_order(p, choices, name, derived_mod, steps=(5, 10, 20, 40, 80, 16
             jump = max(jump, abs((F[i + 1] - F[i]) / (x[i + 1] - x[i]) - (F[i] - F[i - 1]) / (x[i] - x[i - 1])))
     rows = []
     for n in steps:
-        cv = solve(p, dmax=dmax, steps=n, rotations=rotations, broken_tension=choices["broken_contact_tension"])
+        def run():
+            return solve(p, dmax=dmax, steps=n, rotations=rotations, broken_tension=choices["broken_contact_tension"])
+
+        cv = run()  # the accuracy run, and the warm-up call of the timing: the same call is timed
         xs, Fs = _piecewise(cv.Delta_push, cv.F)
         h = dmax / n
         mask = np.abs(grid - ev.breakage["Delta_b"]) > h  # the drop itself is located exactly by both
         err = float(np.max(np.abs(np.interp(grid, xs, Fs) - Fref)[mask]) / Fmax)
-        t = median_time(lambda: solve(p, dmax=dmax, steps=n, rotations=rotations), 2, 0.0)
+        t = median_time(run, 2, 0.0, warm=True)
         rows.append({"set": name, "steps": n, "h": h, "time_s": t, "err_curve": err,
                      "bound_first_order": jump * h / 4 / Fmax})
     return {"events": [e["kind"] for e in ev.events], "rows": rows}
