@@ -5,8 +5,9 @@ Python API has none by default).  With a limit, every pass of the scheduler that
 waiting for a core starts a one-second `threading.Timer` that runs the job selection again, and the
 last timer keeps the `snakemake` process alive for up to a second after its last job has finished
 (Python waits for non-daemon threads at exit).  Measured on this machine with Snakemake 9.27.1:
-`snakemake -j2 -R manifest` (one 0.1 s job) took 2.4-2.7 s with the limiter and 1.4-1.5 s without;
-a cold `snakemake -j2` took about 3 s less (README, "Build speed").
+`snakemake -j2 -R manifest` (one 0.1 s job) took 2.4-2.8 s with the limiter and 1.4-1.5 s without;
+in alternating cold builds on a busy machine, 20.6 and 21.0 s without it against 23.6 and 24.9 s
+with it (README, "Build speed").
 
 A local run starts at most `--cores` jobs at a time, so a limit of 100 jobs a second never binds there.
 `rate_limit_off` removes the limiter when the executor is local and the limit is Snakemake's default;
