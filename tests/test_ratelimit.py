@@ -13,7 +13,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
-from repo_copy import REPO
+from repo_copy import REPO, env_for
 
 from grainbreak.core.ratelimit import DEFAULT_LIMIT, rate_limit_off
 
@@ -72,8 +72,10 @@ rule a:
 @pytest.mark.parametrize("args, removed", [((), True), (("--max-jobs-per-timespan", "10/1s"), False)])
 def test_in_a_real_run(tmp_path, args, removed):
     (tmp_path / "Snakefile").write_text(ONE_RULE.format(src=str(REPO / "src")))
+    # env_for: where SLURM's client is installed without a cluster, a refusing SLURM_CONF (else the
+    # SLURM plugin, when installed, waits ~9 s for scontrol at each start)
     r = subprocess.run([sys.executable, "-m", "snakemake", "-j1", *args], cwd=tmp_path, capture_output=True,
-                       text=True, timeout=120)
+                       text=True, timeout=120, env=env_for(tmp_path))
     assert r.returncode == 0, r.stdout + r.stderr
     assert f"rate limiter removed: {removed}" in r.stdout + r.stderr
     assert (tmp_path / "a.txt").exists()
