@@ -42,6 +42,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "src"))
 
 from grainbreak.core.slurm import no_cluster_env  # noqa: E402
+CORES = 2  # the README's command, `snakemake -j2`: the jobs it runs at once
 TARGETS = {"cold_build_s": 15.0, "noop_s": 1.0, "edit_equation_report_s": 3.0}
 EQUATION = "paper/equations/eq30.yaml"
 #: the two edits of EQUATION: a note (the issue's example; not part of the check) and a formula (a
@@ -86,7 +87,7 @@ def snakemake(cwd, *args, trace=None, watch=None):
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     log = tempfile.TemporaryFile(mode="w+")  # not a pipe: a full pipe would block snakemake
-    p = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", *args], cwd=cwd,
+    p = subprocess.Popen([sys.executable, "-m", "snakemake", f"-j{CORES}", *args], cwd=cwd,
                          env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
     seen = None
     while p.poll() is None:
@@ -101,7 +102,7 @@ def snakemake(cwd, *args, trace=None, watch=None):
         raise SystemExit(f"snakemake {' '.join(args)} failed:\n{out[-3000:]}")
     ru2 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (ru2.ru_utime - ru.ru_utime) + (ru2.ru_stime - ru.ru_stime)
-    jobs = sorted(json.loads(f.read_text())["job"] for f in Path(trace).glob("*.json")) if trace else []
+    jobs = sorted(r["job"] for r in _records(trace)) if trace else []
     if watch and seen is None and _mtime(cwd / watch) not in (None, before):
         seen = dt
     return dt, cpu, jobs, seen
@@ -147,19 +148,21 @@ def critical_path(needs, wall):
             "job_s": {j: round(wall[j], 3) for j in path if j in wall}}
 
 
+def _records(trace):
+    """The trace records of the jobs of one run (grainbreak.core.jobs), each file read once."""
+    return [json.loads(f.read_text()) for f in Path(trace).glob("*.json")]
+
+
 def traces(trace):
-    return {json.loads(f.read_text())["job"]: json.loads(f.read_text()).get("cpu_s") for f in Path(trace).glob("*.json")}
+    return {r["job"]: r.get("cpu_s") for r in _records(trace)}
 
 
-def timeline(trace, t0, total, cores=2):
+def timeline(trace, t0, total, cores=CORES):
     """When each job's process ran (s after the build started at epoch t0), and what the job-less time
     costs: the cores idle while fewer than `cores` job processes ran (Snakemake's own start-up, the gaps
     between a job's end and the next one's start, the tail of the DAG)."""
-    spans = {}
-    for f in Path(trace).glob("*.json"):
-        r = json.loads(f.read_text())
-        if r.get("started") is not None:
-            spans[r["job"]] = (round(r["started"] - t0, 3), round(r["ended"] - t0, 3))
+    spans = {r["job"]: (round(r["started"] - t0, 3), round(r["ended"] - t0, 3))
+             for r in _records(trace) if r.get("started") is not None}
     edges = sorted([(a, 1) for a, _ in spans.values()] + [(b, -1) for _, b in spans.values()])
     idle, running, last = 0.0, 0, 0.0
     for t, step in edges:

@@ -172,9 +172,9 @@ def derive() -> Derivation:
     # --- breakage displacement per criterion (Sec. 2.2 criteria, (36)-(37)) ------------
     C_N, C_S = S("C_N"), S("C_S")
     k1n, k1s = S("k1n"), S("k1s")
-    out.add("Delta_b_tension", sp.factor(C_N / (k1n * out["rn_32"])),
+    out.add("Delta_b_tension", canonical(C_N / (k1n * out["rn_32"])),
             "signed Delta at which F^n(3-2) = C_N (reachable only if negative)", "36")
-    out.add("Delta_b_shear", sp.factor(C_S / (k1s * out["rs_43"])),
+    out.add("Delta_b_shear", canonical(C_S / (k1s * out["rs_43"])),
             "signed Delta at which F^s(4-3) = C_S (|F^s(4-2)| equal by symmetry; sign by |.|)", "37")
 
     # --- energy balance at breakage (38)-(41), one block per choice --------------------
@@ -223,7 +223,7 @@ def energy_balance(key, psi_before, lin):
     a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
     a1 = canonical(a1.subs(lin) / Delta)
     a0 = canonical(a0.subs(lin) / Delta**2)
-    res.append((f"theta_quad_a__{key}", sp.factor(a2), "theta^2 coefficient of psi_after - psi_before", "41"))
+    res.append((f"theta_quad_a__{key}", canonical(a2), "theta^2 coefficient of psi_after - psi_before", "41"))
     res.append((f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41"))
     res.append((f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41"))
     theta_rad = canonical(-a0 / a2)
@@ -236,7 +236,7 @@ def energy_balance(key, psi_before, lin):
     F_after = sp.expand(sp.diff(psi_after, Delta))
     res.append((f"F_after0__{key}", canonical(F_after.subs(theta, 0).subs(lin) / Delta),
                 f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43"))
-    res.append((f"F_after_theta__{key}", sp.factor(sp.diff(F_after, theta) / R),
+    res.append((f"F_after_theta__{key}", canonical(sp.diff(F_after, theta) / R),
                 f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43"))
     return res
 
