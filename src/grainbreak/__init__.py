@@ -35,7 +35,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                table, Sec. 4 rules), choices, sweeps, route (the paper's route as disc states),
                homogenization (Sec. 3)                                     [never imports sympy]
     core       errors (GrainbreakError), paths, yamlio, jsonio, imports, jobs, lazy, memo, slurm (a
-               SLURM that does not answer), ratelimit (Snakemake's job rate limit, off locally)
+               SLURM that does not answer), ratelimit (Snakemake's job rate limit, off locally),
+               selection (greedy job selection, not Snakemake's integer program)
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
 subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the

@@ -19,6 +19,7 @@ from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
 from grainbreak.core.imports import SRC, closure
 from grainbreak.core.memo import WORKFLOW_MEMO, Memo, digest, file_digest, tree_digest
 from grainbreak.core.ratelimit import rate_limit_off
+from grainbreak.core.selection import greedy_selection
 from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
 from grainbreak.paper.files import PRINTED_USED, validate_paper
@@ -215,6 +216,9 @@ ROBUSTNESS_SAMPLE = tuple(
 
 # Snakemake's job rate limiter (default 100 jobs/s) keeps a local run alive up to a second after its
 # last job and re-runs the job selection once a second while jobs wait for a core; a local run starts
-# at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).
+# at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).  The jobs are
+# selected greedily: the default integer program (CBC) sometimes takes its full 10 s time limit when
+# the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).
 onstart:
     rate_limit_off(workflow)
+    greedy_selection(workflow)
