@@ -184,3 +184,17 @@ def test_tension_unreachable_when_3_2_closes(mod):
     assert not res.criteria["tension"]["reachable"] and res.criteria["tension"]["reason"]
     assert res.criterion == "shear"
     assert not math.isnan(res.F_b)
+
+
+def test_canonical_form_is_factor_and_computed_once_per_expression(der):
+    """canonical() memoizes sympy's factor: the same form as factor gives, each expression factored once
+    (the derivation asks again for 18 of its 47 canonical forms)."""
+    for name in ("K1e", "k_pre", "theta_quad_c__paper_38__spring"):
+        assert derivation.canonical(der[name]) == sp.factor(der[name])
+    k1n, k2s, delta = S("k1n"), S("k2s"), S("Delta")
+    e = (k1n**2 * delta - k2s**2 * delta) / (k1n * delta + k2s * delta)
+    before = derivation.canonical.cache_info()
+    assert derivation.canonical(e) == k1n - k2s
+    assert derivation.canonical(e) is derivation.canonical(e)
+    after = derivation.canonical.cache_info()
+    assert after.misses - before.misses <= 1 and after.hits - before.hits >= 2

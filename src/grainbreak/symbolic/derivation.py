@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
@@ -58,10 +59,13 @@ class Derivation:
         return self.quantities[name].expr
 
 
+@lru_cache(maxsize=None)
 def canonical(expr):
     """The canonical form of a rational function: sympy's factor (irreducible factors of numerator and
     denominator, each normalized, common ones cancelled).  It cancels by itself, so a cancel before it
-    changes nothing but the time (it was the slowest step of the derivation: 2.3 of 5.2 s)."""
+    changes nothing but the time (it was the slowest step of the derivation: 2.3 of 5.2 s).  Memoized
+    on the expression (factor is a function of it alone): the derivation asks for the canonical form of
+    the same expression again in 18 of its 47 calls (0.4 of its 2.2 s of CPU)."""
     return sp.factor(expr)
 
 
