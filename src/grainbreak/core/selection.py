@@ -8,7 +8,7 @@ has not finished.  With both cores busy, CBC sometimes does not finish: measured
 with PuLP 3.3.2, a 6-variable selection problem solved 71 times beside two busy processes took about
 0.01 s 67 times and the full 10.0 s 4 times (with one solver thread: 400 times, none over 0.01 s).  In
 builds of this workflow it showed where a third process competed with the two jobs for the cores (2 of
-9 cold builds of a variant that started one more process at the build's start had no job running for
+19 cold builds of a variant that started one more process at the build's start had no job running for
 10 s); in 16 builds of the workflow as it is (10 on a quiet machine, 6 beside one busy process) it did
 not, and the greedy selection took as long as the integer program (README, "Build speed").  What the
 integer program adds over the greedy selection is the early deletion of `temp()` files, of which this
