@@ -108,7 +108,9 @@ KILL_POINTS = [
     ("@results/derivation/derivation.json", 0.0),  # inside the derivation, its first output just written
     ("check_equations", 1.5),  # several jobs at once (2 cores): check, studies, references
     ("stress_test", 1.0),      # the 50-digit references (one process at the default size, a pool above 5000 sets)
-    ("notebook", 1.5),         # a job with a Jupyter kernel
+    # a job with a Jupyter kernel: 1.0 s in, while it runs (the job takes 1.5-2.2 s here; at 1.5 s a quick
+    # one had ended, and the next point, which needs the notebook to run again, was never reached)
+    ("notebook", 1.0),
     # a job between two of its outputs: the notebook written, its HTML not yet (jobs end without
     # tearing the interpreter down, so a kill rarely finds written outputs of an unfinished job by chance)
     ("file:results/notebook/notebook.ipynb", 0.0),
