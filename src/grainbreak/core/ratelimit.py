@@ -16,7 +16,7 @@ default given on the command line or in a profile.  Nothing else of the run chan
 in which order they may start, and what they write.
 
 Limits: it sets an attribute of Snakemake's JobScheduler (`job_rate_limiter`, read by its scheduling
-loop); tests/test_architecture.py checks that the pinned Snakemake still has it, so an upgrade that
+loop); tests/test_ratelimit.py checks that the pinned Snakemake still has it, so an upgrade that
 renames it fails a test instead of silently bringing the delay back.
 """
 

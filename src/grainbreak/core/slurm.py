@@ -1,10 +1,11 @@
 """A machine with SLURM's client commands but no reachable cluster: keep every `snakemake` command fast.
 
 Snakemake loads every installed executor plugin when it starts, and the SLURM plugin (pinned in
-environment-slurm.lock, installed for the SLURM profile and the tests) runs `scontrol show config` (timeout 10 s) while it is loaded.  Where Debian's
-slurm-client is installed but no controller answers (no configuration: scontrol looks for one by DNS;
-or the configuration of a cluster that is down -- e.g. a CI machine after tests/test_slurm.py, or a
-laptop with the package), every snakemake command, a no-op included, then takes about 9 s longer.
+environment-slurm.lock, installed for the SLURM profile and the tests) runs `scontrol show config`
+(timeout 10 s) while it is loaded. Where Debian's slurm-client is installed but no controller answers
+(no configuration: scontrol looks for one by DNS; or the configuration of a cluster that is down -- e.g.
+a CI machine after tests/test_slurm.py, or a laptop with the package), every snakemake command, a no-op
+included, then takes about 9 s longer.
 Pointing SLURM_CONF at a configuration whose controller refuses at once (a closed port on localhost)
 removes the wait and changes nothing else: the local executor never talks to SLURM.  A cluster that
 answers is left alone.  Used by the tests and by workflow/scripts/bench_pipeline.py; README, "What

@@ -106,9 +106,11 @@ def work_precision(p, choices, mpmod, derived_mod, dmax_over=1.5, repeats=5):
     add("event-driven path", "exact events", t, ev.breakage["Delta_b"], ev.breakage["F_b"], ev.breakage["F_after"],
         *_piecewise(ev.Delta_push, ev.F))
     for n in STEPS:
-        cv = solve(p, dmax=dmax, steps=n, rotations="locked")  # the accuracy run is the warm-up call
-        t = median_time(lambda: solve(p, dmax=dmax, steps=n, rotations="locked"), max(2, repeats // 2), 0.0,
-                        warm=True)
+        def run():
+            return solve(p, dmax=dmax, steps=n, rotations="locked")
+
+        cv = run()  # the accuracy run, and the warm-up call of the timing: the same call is timed
+        t = median_time(run, max(2, repeats // 2), 0.0, warm=True)
         add("fixed-step Newton", f"steps={n}", t, cv.breakage["Delta_b"], cv.breakage["F_b"], cv.breakage["F_after"],
             *_piecewise(cv.Delta_push, cv.F))
     return ref, rows
