@@ -235,6 +235,52 @@ s = "import grainbreak.never"
     assert mods == sorted(["grainbreak"] + [f"grainbreak.{n}" for n in names]), mods
 
 
+def test_import_statements_are_exactly_those_of_the_syntax_tree_in_every_source_file():
+    """The code inputs read each import statement on its own, not the whole module
+    (grainbreak.core.imports.import_statements): for every source file of src/ and workflow/scripts/
+    that finds exactly the import statements the module's full syntax tree has."""
+    import ast
+
+    from grainbreak.core.imports import import_statements
+
+    files = sorted((REPO / "src").rglob("*.py")) + sorted((REPO / "workflow" / "scripts").glob("*.py"))
+    assert len(files) > 100
+    for path in files:
+        text = path.read_text()
+        tree = {ast.dump(n) for n in ast.walk(ast.parse(text)) if isinstance(n, (ast.Import, ast.ImportFrom))}
+        assert {ast.dump(n) for n in import_statements(text)} == tree, path
+
+
+def test_import_statements_of_every_form():
+    """One-line blocks, `;`, parenthesized lists with comments, backslashes; not an import inside a
+    string, a `from` of `raise ... from` or `yield from`."""
+    import ast
+
+    from grainbreak.core.imports import import_statements
+
+    text = """\
+import a
+if x: import b
+y = 1; from c import d
+from e import (f,  # a comment (with a parenthesis
+               g)  # )
+from h import \\
+    i
+s = "import never1"
+raise E from never2
+def k():
+    yield from never3
+    from . import j
+"""
+    found = sorted((type(n).__name__, getattr(n, "module", None) or "", getattr(n, "level", 0),
+                    tuple(a.name for a in n.names)) for n in import_statements(text))
+    assert found == sorted([("Import", "", 0, ("a",)), ("Import", "", 0, ("b",)), ("ImportFrom", "c", 0, ("d",)),
+                            ("ImportFrom", "e", 0, ("f", "g")), ("ImportFrom", "h", 0, ("i",)),
+                            ("ImportFrom", "", 1, ("j",))]), found
+    tree = [n for n in ast.walk(ast.parse(text)) if isinstance(n, (ast.Import, ast.ImportFrom))]
+    assert len(tree) == len(found)
+
+
 def test_public_objects_are_documented():
     missing = []
     for path in _sources():

@@ -1,7 +1,7 @@
 """The grainbreak modules a script or module imports, directly or not, read from the source.
 
-Python's `ast` is used; nothing is imported or run.  Every `import` statement counts, at module
-level or inside a function; `from pkg import name` counts the module that provides `name` (a
+Python's `ast` parses each import statement (`import_statements`); nothing is imported or run.
+Every `import` statement counts, at module level or inside a function; `from pkg import name` counts the module that provides `name` (a
 submodule, or the module a subpackage's lazy `exports` table names); importing a module counts
 the `__init__.py` of each package above it, which Python executes.
 
@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import ast
 import os
+import re
 from functools import lru_cache
 
-__all__ = ["SRC", "module_file", "imports_of", "closure", "module_name"]
+__all__ = ["SRC", "module_file", "import_statements", "imports_of", "closure", "module_name"]
 
 SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # .../src
 PACKAGE = "grainbreak"
@@ -55,16 +56,44 @@ def _lazy_table(init_path: str) -> dict:
     return {}
 
 
-def _statements(body):
-    """Every statement of a body, nested ones included (if/for/while/with/try/match bodies, function
-    and class bodies), without visiting expressions: an import is a statement, and the expressions
-    are most of a tree's nodes (walking them was most of the time of a cold workflow parse)."""
-    for node in body:
-        yield node
-        for field in ("body", "orelse", "finalbody", "handlers", "cases"):
-            sub = getattr(node, field, None)
-            if isinstance(sub, list):
-                yield from _statements(sub)
+#: where an import statement can start: at a line's first word, or after a `;` or a block header's
+#: `:` on the same line (`if x: import y`)
+_START = re.compile(r"(?:^|[;:])[ \t]*(?:import|from)[ \t\\(]", re.M)
+
+
+def _code(line: str) -> str:
+    """A line of an import statement without its comment (an import statement holds no string)."""
+    return line.split("#", 1)[0]
+
+
+def import_statements(text: str) -> list:
+    """The import statements (ast.Import, ast.ImportFrom) of a module's source, at any depth (module
+    level, function and class bodies, if/try/with/for/while/match blocks), found without parsing the
+    whole module: each place where one can start is parsed on its own, to the end of its logical line
+    (a parenthesized list, backslash continuations).  Parsing every module whole was most of the time
+    of a cold workflow parse.  A line of a triple-quoted string that reads as an import also counts (a
+    dependency too many, never one missing); tests/test_architecture.py checks that for every source
+    file of src/ and workflow/scripts/ the result is exactly the import statements of its syntax tree."""
+    out = []
+    for m in _START.finditer(text):
+        start = m.start() + (text[m.start()] in ";:")
+        end = text.find("\n", start)
+        end = len(text) if end < 0 else end
+        code = _code(text[start:end])
+        if "(" in code and ")" not in code:  # a parenthesized list: to the line that closes it
+            while end < len(text) and ")" not in code:
+                nxt = text.find("\n", end + 1)
+                nxt = len(text) if nxt < 0 else nxt
+                code, end = _code(text[end + 1:nxt]), nxt
+        while text[start:end].rstrip().endswith("\\") and end < len(text):
+            nxt = text.find("\n", end + 1)
+            end = len(text) if nxt < 0 else nxt
+        try:
+            tree = ast.parse(text[start:end].strip())
+        except SyntaxError:  # not a statement (a `from` or `import` inside a string or an expression)
+            continue
+        out += [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
+    return out
 
 
 def _parents(name: str) -> list[str]:
@@ -78,7 +107,6 @@ def _direct(path: str, src: str) -> tuple:
     in_pkg = os.path.commonpath([os.path.abspath(path), src]) == src
     me = module_name(path, src) if in_pkg else None
     is_pkg = os.path.basename(path) == "__init__.py"
-    tree = ast.parse(open(path).read(), path)
     out = set()
 
     def add(mod):
@@ -86,7 +114,7 @@ def _direct(path: str, src: str) -> tuple:
             out.add(mod)
             out.update(p for p in _parents(mod) if module_file(p, src))
 
-    for node in _statements(tree.body):
+    for node in import_statements(open(path).read()):
         if isinstance(node, ast.Import):
             for a in node.names:
                 add(a.name)
