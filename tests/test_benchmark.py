@@ -31,3 +31,21 @@ def test_fixed_step_error_respects_the_first_order_bound(cfg, f64_py):
     for r in out["rows"]:
         assert r["err_curve"] <= r["bound_first_order"] * (1 + 1e-9)
     assert any(k.startswith("slip") or k.startswith("rolling") for k in out["events"])
+
+
+def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(tmp_path):
+    """bench_pipeline.py compares our no-op with that of a one-rule workflow (Snakemake's own start-up):
+    that workflow is built, so its run does nothing, as ours does."""
+    import importlib.util
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "workflow" / "scripts" / "bench_pipeline.py"
+    spec = importlib.util.spec_from_file_location("bench_pipeline", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    one = bench.one_rule_workflow(tmp_path)
+    assert (one / "one.txt").exists()
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-j1", "-n"], cwd=one, capture_output=True, text=True)
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout + r.stderr

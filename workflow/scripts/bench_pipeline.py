@@ -17,7 +17,11 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     checks again (the others come from its per-item cache, grainbreak.audit.incremental), the time
     until the errata report is rewritten and the time of the whole run (the notebook, the page and
     the manifest follow the report);
-  * edit one figure script: workflow/scripts/fig6.py changed, the jobs that run again.
+  * edit one figure script: workflow/scripts/fig6.py changed, the jobs that run again;
+  * the host at that minute, for comparing runs of different minutes: the no-op of a one-rule workflow
+    (Snakemake's own start-up: the floor under our no-op), alternating with ours, and the CPU time a
+    fresh interpreter takes to import numpy, sympy and matplotlib (a fixed workload: on this shared
+    machine the same commit's cold build has taken 15.7-22 s, and its times move with this figure).
 The load average is recorded before each measurement: the machine is shared, and timings are only
 comparable at low load.  Not a rule of the workflow (it runs the workflow); a timing file, so not
 byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
@@ -51,6 +55,9 @@ EDITS = {"edit_equation_note": ("note: '", "note: '(edited) "),
          "edit_equation_formula": ("3*u - sqrt(3)*v", "3*u + sqrt(3)*v")}
 REPORT = "results/errata/errata.html"
 MEMO_LAST_RUN = ".snakemake/grainbreak/last_run"  # grainbreak.core.memo: the audit's last run
+#: a fixed workload whose CPU time tells how fast the host is at the minute of a measurement
+REFERENCE = "import numpy, sympy, matplotlib.pyplot"
+ONE_RULE = 'rule one:\n    output:\n        "one.txt",\n    shell:\n        "touch {output}"\n'
 
 
 def files():
@@ -106,6 +113,26 @@ def snakemake(cwd, *args, trace=None, watch=None):
     if watch and seen is None and _mtime(cwd / watch) not in (None, before):
         seen = dt
     return dt, cpu, jobs, seen
+
+
+def reference_cpu(n=5):
+    """Median CPU time (s, user + system) of a fresh interpreter running REFERENCE, over n runs."""
+    times = []
+    for _ in range(n):
+        t = os.times()
+        subprocess.run([sys.executable, "-c", REFERENCE], check=True)
+        u = os.times()
+        times.append(u.children_user - t.children_user + u.children_system - t.children_system)
+    return round(statistics.median(times), 3)
+
+
+def one_rule_workflow(tmp):
+    """A built one-rule workflow (its no-op is Snakemake's own start-up and nothing of ours)."""
+    one = Path(tmp) / "one-rule"
+    one.mkdir()
+    (one / "Snakefile").write_text(ONE_RULE)
+    snakemake(one)
+    return one
 
 
 def job_name(rule, wildcards):
@@ -183,7 +210,7 @@ def spread(values):
 def one_repeat(tmp, k):
     work = fresh_copy(tmp)
     needs = dag(work)
-    rec = {"load_before": {}}
+    rec = {"load_before": {}, "reference_cpu_s": [reference_cpu()]}
     rec["load_before"]["cold"] = os.getloadavg()
     t0 = time.time()
     cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
@@ -195,11 +222,13 @@ def one_repeat(tmp, k):
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
                    "critical_path": critical_path(needs, wall),
                    "timeline": spans}
-    noops = []
-    for i in range(3):
+    noops, floor = [], []
+    one = one_rule_workflow(tmp)
+    for i in range(3):  # alternating with the one-rule workflow's: the same minutes
         rec["load_before"][f"noop{i}"] = os.getloadavg()
         noops.append(snakemake(work)[0])
-    rec["noop"] = noops
+        floor.append(snakemake(one)[0])
+    rec["noop"], rec["one_rule_noop"] = noops, floor
     eq = work / EQUATION
     for kind, (old, new) in EDITS.items():
         text = eq.read_text()
@@ -217,6 +246,7 @@ def one_repeat(tmp, k):
     rec["load_before"]["edit_fig6"] = os.getloadavg()
     t, _, jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-fig6-{k}")
     rec["edit_fig6_script"] = {"s": t, "jobs": jobs}
+    rec["reference_cpu_s"].append(reference_cpu())
     return rec
 
 
@@ -235,6 +265,7 @@ def main():
     last = reps[-1]
     cold = spread([r["cold"]["s"] for r in reps])
     noop = spread([x for r in reps for x in r["noop"]])
+    floor = spread([x for r in reps for x in r["one_rule_noop"]])
     edits = {}
     for kind in EDITS:
         edits[kind] = {"file": EQUATION, "edit": EDITS[kind], "report_rebuilt": spread([r[kind]["report_s"] for r in reps]),
@@ -251,7 +282,12 @@ def main():
                        "cpu_s": {"jobs_sum": [r["cold"]["jobs_cpu_s"] for r in reps],
                                  "process_tree": [r["cold"]["process_tree_cpu_s"] for r in reps]},
                        "per_job": dict(sorted(per_job.items(), key=lambda kv: -(kv[1]["cpu_s"] or 0)))},
-        "noop": noop,
+        "noop": {**noop, "one_rule_workflow": floor,
+                 "above_one_rule_s": round(noop["median_s"] - floor["median_s"], 3)},
+        "host": {"reference": REFERENCE,
+                 "reference_cpu_s": [x for r in reps for x in r["reference_cpu_s"]],
+                 "about": "CPU time of a fresh interpreter running `reference`, before and after each repeat: "
+                          "how fast the shared host was in those minutes"},
         **edits,
         "edit_fig6_script": {**fig6, "jobs": last["edit_fig6_script"]["jobs"]},
         "meets": {"cold_build": cold["median_s"] <= TARGETS["cold_build_s"], "noop": noop["median_s"] <= TARGETS["noop_s"],
