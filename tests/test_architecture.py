@@ -281,6 +281,40 @@ def k():
     assert len(tree) == len(found)
 
 
+def test_a_code_input_file_names_the_files_with_their_digests_and_has_the_mtime_of_the_newest(tmp_path):
+    """grainbreak.core.imports.stamp, one input standing for a rule's code files (common.smk, code): it
+    names them with their digests (Snakemake compares the checksum of a small input with the one the
+    rule last ran with), its mtime follows the newest file both ways (an edit, and an edit undone with
+    its mtime restored), it is rewritten only when its content changes, and a missing file makes none
+    (the rule then lists the files)."""
+    import json
+    import os
+
+    from grainbreak.core.imports import stamp
+
+    a, b = tmp_path / "a.py", tmp_path / "b.py"
+    a.write_text("x")
+    b.write_text("y")
+    os.utime(a, ns=(10**18, 10**18))
+    os.utime(b, ns=(2 * 10**18, 2 * 10**18))
+    out = tmp_path / "code" / "rule.json"
+    assert stamp(str(out), {str(a): "da", str(b): "db"}, "about")
+    assert json.loads(out.read_text())["files"] == {str(a): "da", str(b): "db"}
+    assert out.stat().st_mtime_ns == 2 * 10**18
+    first = out.read_text()
+    os.utime(a, ns=(3 * 10**18, 3 * 10**18))  # an edit of a
+    assert stamp(str(out), {str(a): "da2", str(b): "db"}, "about")
+    assert out.stat().st_mtime_ns == 3 * 10**18 and out.read_text() != first
+    os.utime(a, ns=(10**18, 10**18))  # undone, its mtime restored
+    assert stamp(str(out), {str(a): "da", str(b): "db"}, "about")
+    assert out.stat().st_mtime_ns == 2 * 10**18 and out.read_text() == first
+    inode = out.stat().st_ino
+    assert stamp(str(out), {str(a): "da", str(b): "db"}, "about")
+    assert out.stat().st_ino == inode  # the same content: not rewritten
+    assert not stamp(str(tmp_path / "other.json"), {str(a): "da", str(tmp_path / "missing.py"): "dm"}, "about")
+    assert not (tmp_path / "other.json").exists()
+
+
 def test_public_objects_are_documented():
     missing = []
     for path in _sources():

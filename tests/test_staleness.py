@@ -83,8 +83,9 @@ def compare(jobs, cause, expected):
 
 
 def test_each_jobs_code_inputs_are_exactly_the_modules_it_ran(built):
-    """The static side, job by job: the code inputs a rule lists (derived from its script's imports) are
-    exactly the grainbreak modules the job had loaded when it ended (its trace)."""
+    """The static side, job by job: the code inputs a rule lists (derived from its script's imports, and
+    named by its one code input file) are exactly the grainbreak modules the job had loaded when it ended
+    (its trace)."""
     work, traces = built
     r = snakemake(work, "-j2", "-n", "-F", *TARGETS)
     assert r.returncode == 0, r.output[-3000:]
@@ -97,7 +98,12 @@ def test_each_jobs_code_inputs_are_exactly_the_modules_it_ran(built):
         wc = re.search(r"^\s+wildcards: (.*)$", block, re.M)
         pairs = sorted(p.split("=", 1) for p in wc.group(1).split(", ")) if wc else []
         name = m.group(1) + "".join(f"[{k}={v}]" for k, v in pairs)
-        files = [f for f in (inp.group(1).split(", ") if inp else []) if f.startswith("src/grainbreak/")]
+        files = []
+        for f in inp.group(1).split(", ") if inp else []:
+            if f.startswith(".snakemake/grainbreak/code_inputs/"):  # one file naming them (common.smk, code)
+                files += json.loads((work / f).read_text())["files"]
+            elif f.startswith("src/grainbreak/"):
+                files.append(f)
         listed[name] = sorted(module_name(work, work / f) for f in files)
     assert set(listed) == set(traces), set(listed) ^ set(traces)
     wrong = {j: {"listed_not_run": sorted(set(listed[j]) - set(t["modules"])),

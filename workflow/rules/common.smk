@@ -16,8 +16,15 @@ sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 # the workflow is parsed at every `snakemake` invocation, a no-op included.
 from grainbreak.audit.claims_file import load_claims
 from grainbreak.core.errors import ConfigError, GrainbreakError, report_line
-from grainbreak.core.imports import SRC, closure
-from grainbreak.core.memo import WORKFLOW_MEMO, Memo, digest, file_digest, tree_digest
+from grainbreak.core.imports import SRC, closure, stamp
+from grainbreak.core.memo import (
+    WORKFLOW_MEMO,
+    Memo,
+    digest,
+    file_digest,
+    file_digests,
+    tree_digest,
+)
 from grainbreak.core.ratelimit import rate_limit_off
 from grainbreak.core.selection import greedy_selection
 from grainbreak.core.yamlio import read_yaml
@@ -39,7 +46,11 @@ def refuse(exc):
 # (grainbreak.config: types, ranges, defaults declared once, in grainbreak.config.schema) replaces
 # `config`, with every default filled in.
 MEMO = Memo(WORKFLOW_MEMO)
-SOURCE_DIGEST = tree_digest(SRC)  # every module of src/ (names and contents)
+# each rule's code inputs, as one file (code())
+CODE_STAMPS = os.path.join(WORKFLOW_MEMO, "code_inputs")
+# every module of src/: {name: sha256}, and one digest of them all (names and contents)
+SOURCE_FILES = file_digests(SRC)
+SOURCE_DIGEST = tree_digest(SRC, digests=SOURCE_FILES)
 CONFIG_FILE = "config/config.yaml"
 CLI_CONFIG_FILES = [str(f) for f in (workflow.overwrite_configfiles or [])]
 CONFIG_LABEL = " + ".join([CONFIG_FILE] + CLI_CONFIG_FILES)
@@ -91,7 +102,13 @@ if workflow.is_main_process:
 def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
     directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
-    Memoized under the hash of src/ and of the script (reading the imports parses every module).
+    Memoized under the hash of src/ and of the script (finding the imports reads every module).
+    Listed as one file, .snakemake/grainbreak/code_inputs/<script>.json, that names them with
+    their sha256 and has the mtime of the newest (grainbreak.core.imports.stamp): Snakemake
+    re-runs the rule exactly when it would with the files as inputs, and each parse, a no-op
+    included, handles one input instead of 20-60 (the no-op took 1.00-1.44 s with the files, 0.96-1.09 s without any code
+    inputs, alternating).  Written by the main Snakemake process; a cluster job's own Snakemake
+    reads it as made.
     """
     path = os.path.join(workflow.basedir, "workflow", "scripts", script)
     key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
@@ -99,7 +116,15 @@ def code(script):
     if files is None:
         files = closure([path])
         MEMO.put("code", key, files)
-    return files
+    made = os.path.join(CODE_STAMPS, script.removesuffix(".py") + ".json")
+    if not workflow.is_main_process and os.path.exists(made):
+        return made
+    about = f"the source files workflow/scripts/{script} imports (common.smk, code)"
+    digests = {}
+    for f in files:
+        rel = os.path.relpath(os.path.abspath(f), SRC)
+        digests[f] = SOURCE_FILES[rel] if rel in SOURCE_FILES else file_digest(f)
+    return made if stamp(made, digests, about) else files
 
 
 def job_config(*paths, sets=()):

@@ -13,11 +13,12 @@ code, so that an edit of any of them reaches everything built from it, and nothi
 from __future__ import annotations
 
 import ast
+import json
 import os
 import re
 from functools import lru_cache
 
-__all__ = ["SRC", "module_file", "import_statements", "imports_of", "closure", "module_name"]
+__all__ = ["SRC", "module_file", "import_statements", "imports_of", "closure", "module_name", "stamp"]
 
 SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # .../src
 PACKAGE = "grainbreak"
@@ -166,3 +167,32 @@ def closure(paths, src: str = SRC, include_self: bool = True) -> list[str]:
         files.update(module_file(m, src) for m in imports_of(path, src))
     cwd = os.getcwd()
     return sorted(os.path.relpath(f, cwd) if f.startswith(cwd + os.sep) else f for f in files)
+
+
+def stamp(path: str, files: dict, about: str = "") -> bool:
+    """Make `path` one file standing for `files` ({path: sha256 of its content}) as a rule's input: it
+    names them with their digests (JSON), and its mtime is that of the newest of them.  Snakemake
+    re-runs a rule when an input is newer than its outputs and its content differs from the one the
+    rule last ran with (it records the checksums of small inputs), so this one file re-runs it exactly
+    when the files themselves would: an edit of one of them changes the digests and the newest mtime.
+    The content is rewritten only when it changes.  False (nothing made) when the file cannot be
+    written or one of the files is missing: the caller then lists the files themselves."""
+    try:
+        newest = max((os.stat(f).st_mtime_ns for f in files), default=0)
+        text = json.dumps({"about": about, "files": dict(sorted(files.items()))}, indent=1) + "\n"
+        try:
+            with open(path, encoding="utf-8") as fh:
+                same = fh.read() == text
+        except OSError:
+            same = False
+        if not same:
+            os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+            tmp = f"{path}.{os.getpid()}.tmp"
+            with open(tmp, "w", encoding="utf-8") as fh:
+                fh.write(text)
+            os.replace(tmp, path)
+        if os.stat(path).st_mtime_ns != newest:
+            os.utime(path, ns=(newest, newest))
+        return True
+    except OSError:
+        return False

@@ -15,7 +15,7 @@ import hashlib
 import json
 import os
 
-__all__ = ["digest", "file_digest", "tree_digest", "Memo", "WORKFLOW_MEMO"]
+__all__ = ["digest", "file_digest", "file_digests", "tree_digest", "Memo", "WORKFLOW_MEMO"]
 
 #: the workflow's memo, relative to the directory Snakemake runs in (next to its own .snakemake state)
 WORKFLOW_MEMO = os.path.join(".snakemake", "grainbreak")
@@ -37,16 +37,24 @@ def file_digest(path) -> str:
         return hashlib.sha256(fh.read()).hexdigest()
 
 
-def tree_digest(root, suffix=".py") -> str:
-    """sha256 of every file ending in `suffix` below root: relative names and contents, sorted."""
-    parts = []
+def file_digests(root, suffix=".py") -> dict:
+    """{name relative to root: sha256 (hex)} of every file ending in `suffix` below root, in the order
+    of a sorted walk."""
+    out = {}
     for d, dirs, files in os.walk(root):
         dirs[:] = sorted(x for x in dirs if x != "__pycache__")
         for name in sorted(files):
             if name.endswith(suffix):
                 path = os.path.join(d, name)
-                parts += [os.path.relpath(path, root), file_digest(path)]
-    return digest(*parts)
+                out[os.path.relpath(path, root)] = file_digest(path)
+    return out
+
+
+def tree_digest(root, suffix=".py", digests=None) -> str:
+    """sha256 of every file ending in `suffix` below root: relative names and contents, sorted
+    (digests: their file_digests, if already computed)."""
+    digests = file_digests(root, suffix) if digests is None else digests
+    return digest(*[x for item in digests.items() for x in item])
 
 
 class Memo:
