@@ -106,9 +106,9 @@ def code(script):
     Listed as one file, .snakemake/grainbreak/code_inputs/<script>.json, that names them with
     their sha256 and has the mtime of the newest (grainbreak.core.imports.stamp): Snakemake
     re-runs the rule exactly when it would with the files as inputs, and each parse, a no-op
-    included, handles one input instead of 20-60 (the no-op took 1.00-1.44 s with the files, 0.96-1.09 s without any code
-    inputs, alternating).  Written by the main Snakemake process; a cluster job's own Snakemake
-    reads it as made.
+    included, handles one input instead of 20-60 (10 alternating no-ops: median 1.32 s with the
+    files, 1.28 s with one file each).  Written by the main Snakemake process; a cluster job's
+    own Snakemake reads it as made.
     """
     path = os.path.join(workflow.basedir, "workflow", "scripts", script)
     key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
