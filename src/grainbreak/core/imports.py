@@ -1,13 +1,15 @@
 """The grainbreak modules a script or module imports, directly or not, read from the source.
 
 Python's `ast` parses each import statement (`import_statements`); nothing is imported or run.
-Every `import` statement counts, at module level or inside a function; `from pkg import name` counts the module that provides `name` (a
-submodule, or the module a subpackage's lazy `exports` table names); importing a module counts
-the `__init__.py` of each package above it, which Python executes.
+Every `import` statement counts, at module level or inside a function; `from pkg import name`
+counts the module that provides `name` (a submodule, or the module a subpackage's lazy `exports`
+table names); importing a module counts the `__init__.py` of each package above it, which Python
+executes.
 
 `closure(paths)` gives the sorted source files; the workflow lists them as a rule's code inputs
-(`workflow/rules/common.smk`), and `grainbreak.generated` hashes them into the key of the generated
-code, so that an edit of any of them reaches everything built from it, and nothing else.
+(`workflow/rules/common.smk`, as the one file `stamp` makes for them), and `grainbreak.generated`
+hashes them into the key of the generated code, so that an edit of any of them reaches everything
+built from it, and nothing else.
 """
 
 from __future__ import annotations
