@@ -120,10 +120,11 @@ def code(script):
     if not workflow.is_main_process and os.path.exists(made):
         return made
     about = f"the source files workflow/scripts/{script} imports (common.smk, code)"
-    digests = {}
-    for f in files:
-        rel = os.path.relpath(os.path.abspath(f), SRC)
-        digests[f] = SOURCE_FILES[rel] if rel in SOURCE_FILES else file_digest(f)
+    rel = {f: os.path.relpath(os.path.abspath(f), SRC) for f in files}
+    digests = {f: SOURCE_FILES.get(r) for f, r in rel.items()}
+    # a file that is not a module of src/ as it is now: the rule lists the files themselves
+    if None in digests.values():
+        return files
     return made if stamp(made, digests, about) else files
 
 

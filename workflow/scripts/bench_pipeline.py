@@ -21,7 +21,7 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
   * the host at that minute, for comparing runs of different minutes: the no-op of a one-rule workflow
     (Snakemake's own start-up: the floor under our no-op), alternating with ours, and the CPU time a
     fresh interpreter takes to import numpy, sympy and matplotlib (a fixed workload: on this shared
-    machine the same commit's cold build has taken 15.7-22 s, and its times move with this figure).
+    machine the same commit's cold build has taken 15.7-23.8 s, and its times move with this figure).
 The load average is recorded before each measurement: the machine is shared, and timings are only
 comparable at low load.  Not a rule of the workflow (it runs the workflow); a timing file, so not
 byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
