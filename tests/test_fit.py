@@ -182,3 +182,16 @@ def test_fits_config_validated(cfg):
     raw["fits"] = {"x": {"curve": "data/curves/lammps_fig5.csv", "parameter_set": "nope"}}
     with pytest.raises(ConfigError, match="fits.x.parameter_set"):
         validate_config(raw)
+
+
+def test_t_quantile_is_scipy_stats_t_ppf_bit_for_bit():
+    """grainbreak.verify.fit_stats takes Student's t quantile from scipy.special (its job need not load
+    scipy.stats): the same float as scipy.stats.t.ppf for every degree of freedom a fit can have."""
+    import numpy as np
+    from scipy import stats
+
+    from grainbreak.verify.fit_stats import stdtrit
+
+    dof = np.arange(1, 100000)
+    assert np.array_equal(stdtrit(dof, 0.975), stats.t.ppf(0.975, dof))
+    assert np.isnan(stdtrit(0, 0.975)) and np.isnan(stats.t.ppf(0.975, 0))

@@ -26,3 +26,33 @@ def test_notebook_reads_artefacts_and_recomputes_nothing():
     for artefact in ("errata/errata.json", "data/fig5.json", "data/fig6.json", "data/fig7.json",
                      "benchmarks/work_precision.json", "fig5.png", "fig6.png", "fig7.png"):
         assert artefact in code, artefact
+
+
+def _execute(cells, manager=None):
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    kw = {"kernel_manager_class": manager} if manager else {}
+    NotebookClient(nb, kernel_name="python3", timeout=60, **kw).execute()
+    return nb
+
+
+def test_the_kernel_runs_without_its_debugger_and_shows_the_same():
+    """rule notebook starts IPython's kernel without debugpy (grainbreak.outputs.kernel): debugpy is not
+    loaded, ipykernel knows it has no debugger, and what the cells show and the notebook's metadata are
+    those of the standard kernel."""
+    from grainbreak.outputs.kernel import NoDebuggerKernelManager
+
+    cells = ["import sys, ipykernel.debugger\n"
+             "print(sys.modules.get('debugpy') is not None, ipykernel.debugger._is_debugpy_available)",
+             "from IPython.display import Markdown\nMarkdown('**(35)** $K_1^e$')",
+             "import os\nsorted(p for p in sys.path if p in ('', os.getcwd()))",
+             "{'a': 1.5, 'b': [1, 2]}"]
+    ours, standard = _execute(cells, NoDebuggerKernelManager), _execute(cells)
+    assert ours.cells[0].outputs[0]["text"] == "False False\n"
+    assert standard.cells[0].outputs[0]["text"] == "True True\n"
+    for a, b in zip(ours.cells[1:], standard.cells[1:]):
+        assert a.outputs == b.outputs and a.outputs
+    assert ours.metadata == standard.metadata

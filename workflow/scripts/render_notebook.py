@@ -16,6 +16,7 @@ import nbformat
 from nbclient import NotebookClient
 
 from grainbreak.outputs import offline
+from grainbreak.outputs.kernel import NoDebuggerKernelManager
 
 root = os.path.abspath(snakemake.scriptdir + "/../..")
 # the results folder is the one the artefacts live in (results/errata/errata.json -> results)
@@ -28,7 +29,9 @@ for i, cell in enumerate(nb.cells):  # nbformat draws random cell ids; number th
 # inherited by the kernel (which runs in `root`); relative, so that the output does not depend on
 # where the checkout lives (two clean builds in two folders give the same bytes)
 os.environ["GRAINBREAK_RESULTS"] = os.path.relpath(results, root)
-client = NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": root}})
+# IPython's python3 kernel without its debugger (grainbreak.outputs.kernel)
+client = NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": root}},
+                        kernel_manager_class=NoDebuggerKernelManager)
 client.execute()
 
 # Deterministic output: no execution timestamps, no kernel versions, execution counts 1..n.

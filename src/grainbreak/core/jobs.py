@@ -26,7 +26,7 @@ import time
 
 from .errors import GrainbreakError, report_line
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "Recording", "one_line_errors"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "in_job", "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sections whose members are recorded one by one (the others as a whole)
@@ -100,8 +100,20 @@ def _process_started():
     return round(time.time() - age, 3)
 
 
+_IN_JOB = False  # set by start(): this process is a job of the workflow
+
+
+def in_job() -> bool:
+    """Whether this process is a job of the workflow (its script called start()): a batch process that
+    builds artefacts and ends, where what only an interactive reader uses can be left out
+    (grainbreak.outputs.mpl: the property lists of matplotlib's docstrings)."""
+    return _IN_JOB
+
+
 def start(snakemake) -> dict:
     """Redirect stderr to the rule's log and return the job's configuration (a dict)."""
+    global _IN_JOB
+    _IN_JOB = True
     sys.stderr = open(snakemake.log[0], "w")
     sys.excepthook = one_line_errors(sys.stderr)
     params = snakemake.params

@@ -1,11 +1,39 @@
 """matplotlib for the figures: the non-interactive backend, and the one reproducible save (PDF and
-PNG without dates or hash salts: two builds give the same bytes)."""
+PNG without dates or hash salts: two builds give the same bytes).
+
+In a job of the workflow (grainbreak.core.jobs.in_job) matplotlib is imported without the property
+lists of its docstrings: matplotlib writes the list of every artist class's settable properties into
+the docstring of the class's set() as the class is defined (Artist.__init_subclass__ calls
+matplotlib.artist.kwdoc, which reads the docstring of every setter), and into the docstrings that say
+`%(Line2D:kwdoc)s`.  That was about 0.23 s of the 0.77 s of CPU that importing pyplot took in a job's
+interpreter (medians of 10 alternating runs, on a host where the reference workload of
+workflow/scripts/bench_pipeline.py took 1.4-1.7 s), spent on help() texts that a job never shows.
+In a job kwdoc returns one line instead; the signatures of set() and everything drawn are unchanged
+(tests/test_mpl.py: the bytes of a figure with and without).  Elsewhere (an interactive session, the
+notebook's kernel) matplotlib is left as it is.
+"""
 
 from __future__ import annotations
 
 import matplotlib
 
+from ..core.jobs import in_job
+
 matplotlib.use("Agg")
+
+#: what matplotlib.artist.kwdoc returns in a job
+NO_PROPERTY_LIST = "Properties: see matplotlib's documentation (not listed in a grainbreak job)."
+
+
+def _no_property_list(artist):
+    return NO_PROPERTY_LIST
+
+
+if in_job():
+    import matplotlib.artist  # noqa: E402  (before any of its subclasses is defined)
+
+    matplotlib.artist.kwdoc = _no_property_list
+
 import matplotlib.pyplot as plt  # noqa: E402
 
 __all__ = ["plt", "save"]

@@ -20,8 +20,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import stats
 from scipy.optimize import least_squares
+# Student's t quantile: what scipy.stats.t.ppf computes (its _ppf is this function), without importing
+# scipy.stats and its hundred distributions into the fit's job (the same values, bit for bit, for every
+# dof 1-99999: tests/test_fit.py)
+from scipy.special import stdtrit
 
 __all__ = ["IDENT_TOL", "report", "identifiability"]
 
@@ -91,7 +94,7 @@ def report(problem, res, check="profile"):
     cov = s2 * JtJ_pinv
     se = np.sqrt(np.maximum(np.diag(cov), 0.0))
     unident = [any(abs(d[nm]) > 0.05 for d in ident["null_directions"]) for nm in names]
-    tq = float(stats.t.ppf(0.975, dof))
+    tq = float(stdtrit(dof, 0.975))
     with np.errstate(invalid="ignore", divide="ignore"):
         corr = cov / np.outer(se, se)
     values = {}

@@ -1,0 +1,38 @@
+"""The kernel that executes the notebook (rule notebook, workflow/scripts/render_notebook.py):
+IPython's own `python3` kernel (ipykernel, the kernel the notebook's metadata names), started without
+its debugger.
+
+ipykernel imports debugpy as it starts, for the debugging protocol of JupyterLab's debugger panel; an
+unattended execution never uses it, and its import was about a fifth of the kernel process's CPU time
+(a py-spy profile of a cold build; importing ipykernel.ipkernel alone: 0.54-0.70 s with it, 0.35-0.50 s
+without, on a slow host).  ipykernel runs without it when debugpy cannot be imported (its own fallback,
+`_is_debugpy_available`), so the kernel is launched as ipykernel's launcher does, with debugpy marked
+absent.  What the cells print and show is the same (the executed notebook and its HTML are byte-identical
+to those of the standard kernel: tests/test_notebook.py).  A python3 kernel spec other than ipykernel's
+(one the user installed under that name) is started as it is.
+"""
+
+from __future__ import annotations
+
+from jupyter_client.manager import KernelManager
+
+__all__ = ["LAUNCH", "NoDebuggerKernelManager"]
+
+#: ipykernel_launcher's code, with debugpy marked absent before ipykernel is imported
+LAUNCH = ("import sys\n"
+          "from pathlib import Path\n"
+          "if sys.path[0] == '' or Path(sys.path[0]) == Path.cwd():\n"
+          "    del sys.path[0]\n"
+          "sys.modules['debugpy'] = None\n"
+          "from ipykernel import kernelapp\n"
+          "kernelapp.launch_new_instance()\n")
+
+
+class NoDebuggerKernelManager(KernelManager):
+    """A KernelManager whose ipykernel is started with LAUNCH in place of `-m ipykernel_launcher`."""
+
+    def format_kernel_cmd(self, extra_arguments=None):
+        cmd = super().format_kernel_cmd(extra_arguments)
+        if cmd[1:3] == ["-m", "ipykernel_launcher"]:
+            cmd[1:3] = ["-c", LAUNCH]
+        return cmd

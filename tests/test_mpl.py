@@ -1,0 +1,51 @@
+"""matplotlib in a job (grainbreak.outputs.mpl): imported without the property lists of its
+docstrings, and drawing the same bytes as without that -- a figure of ours, PDF and PNG."""
+
+import json
+import subprocess
+import sys
+
+from grainbreak.core.paths import REPO
+from grainbreak.generated import cache as artefacts
+
+#: draws Fig. 7 (its data computed from the generated code, as the rule does) into argv[2], as a job
+#: when argv[1] is "job" (grainbreak.core.jobs.start called first, as every job script does)
+DRAW = """
+import inspect, json, sys, types
+from grainbreak.core import jobs
+if sys.argv[1] == "job":
+    jobs.start(types.SimpleNamespace(log=[sys.argv[2] + "/log.txt"], params={}))
+from grainbreak.generated import loader as codegen
+from grainbreak.config import validate as config
+from grainbreak.outputs.figdata import sec3_data
+from grainbreak.outputs.figures import plot_sec3
+from grainbreak.outputs import mpl
+from matplotlib.lines import Line2D
+cfg = config.load_config(%(config)r)
+plot_sec3(sec3_data(cfg, "fig7", codegen.load_module(%(derived)r), codegen.load_module(%(printed)r)),
+          sys.argv[2] + "/f.pdf", sys.argv[2] + "/f.png")
+print(json.dumps({"in_job": jobs.in_job(), "doc": Line2D.set.__doc__,
+                  "signature": str(inspect.signature(Line2D.set)), "marker": mpl.NO_PROPERTY_LIST}))
+"""
+
+
+def _draw(mode, folder):
+    code = DRAW % {"config": REPO + "/config/config.yaml", "derived": artefacts.derived_module().__file__,
+                   "printed": artefacts.printed_module().__file__}
+    folder.mkdir()
+    out = subprocess.run([sys.executable, "-c", code, mode, str(folder)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_a_job_imports_matplotlib_without_property_lists_and_draws_the_same_bytes(tmp_path):
+    job, plain = _draw("job", tmp_path / "job"), _draw("plain", tmp_path / "plain")
+    assert job["in_job"] is True and plain["in_job"] is False
+    # the property list is left out in the job only: a reader's session keeps matplotlib's docs
+    assert job["marker"] in job["doc"]
+    assert plain["marker"] not in plain["doc"] and "linewidth" in plain["doc"]
+    # what set() accepts is the same
+    assert job["signature"] == plain["signature"] and "linewidth" in job["signature"]
+    for name in ("f.pdf", "f.png"):
+        a, b = (tmp_path / "job" / name).read_bytes(), (tmp_path / "plain" / name).read_bytes()
+        assert len(a) > 1000 and a == b, name
