@@ -49,3 +49,35 @@ def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(
     assert (one / "one.txt").exists()
     r = subprocess.run([sys.executable, "-m", "snakemake", "-j1", "-n"], cwd=one, capture_output=True, text=True)
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout + r.stderr
+
+
+def test_the_pipeline_benchmark_accounts_for_every_core_second_of_the_machine():
+    """bench_pipeline.py says where the machine's core-seconds went during a cold build (/proc/stat):
+    a child burning CPU is counted as busy and not as 'busy outside' when it is the measured work, and
+    busy + idle + I/O wait + steal add up to the wall time times the machine's cores."""
+    import importlib.util
+    import os
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "workflow" / "scripts" / "bench_pipeline.py"
+    spec = importlib.util.spec_from_file_location("bench_pipeline", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    if bench.cpu_accounts() is None:
+        pytest.skip("no /proc/stat")
+    with open("/proc/stat") as fh:
+        cores = sum(1 for line in fh if line[:3] == "cpu" and line[3].isdigit())
+    t0, before, c0 = time.time(), bench.cpu_accounts(), os.times()
+    subprocess.run([sys.executable, "-c", "import time\nt = time.process_time()\n"
+                    "while time.process_time() - t < 0.6: pass"], check=True)
+    after, wall, c1 = bench.cpu_accounts(), time.time() - t0, os.times()
+    own = c1.children_user - c0.children_user + c1.children_system - c0.children_system
+    h = bench.host_during(before, after, own)
+    assert own >= 0.6 and h["busy_core_s"] >= own - 0.05
+    assert all(v >= 0 for v in h.values())
+    total = h["busy_core_s"] + h["idle_core_s"] + h["iowait_core_s"] + h["steal_core_s"]
+    assert abs(total - wall * cores) <= 0.1 * wall * cores + 0.05 * cores, (total, wall, cores)
+    assert bench.host_during(None, after, own) is None

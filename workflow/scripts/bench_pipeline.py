@@ -21,7 +21,10 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
   * the host at that minute, for comparing runs of different minutes: the no-op of a one-rule workflow
     (Snakemake's own start-up: the floor under our no-op), alternating with ours, and the CPU time a
     fresh interpreter takes to import numpy, sympy and matplotlib (a fixed workload: on this shared
-    machine the same commit's cold build has taken 15.7-23.8 s, and its times move with this figure).
+    machine the same commit's cold build has taken 15.7-23.8 s, and its times move with this figure);
+    and, during each cold build, where the machine's core-seconds went (/proc/stat): busy outside the
+    build (other processes), idle, waiting for I/O, stolen by the hypervisor -- what makes a cold build
+    take longer than its CPU time over the two cores.
 The load average is recorded before each measurement: the machine is shared, and timings are only
 comparable at low load.  Not a rule of the workflow (it runs the workflow); a timing file, so not
 byte-reproducible (grainbreak.outputs.manifest.TIMINGS).
@@ -126,6 +129,36 @@ def reference_cpu(n=5):
     return round(statistics.median(times), 3)
 
 
+#: the kinds of core time in the first line of /proc/stat, in its order
+CPU_KINDS = ("user", "nice", "system", "idle", "iowait", "irq", "softirq", "steal")
+
+
+def cpu_accounts():
+    """The machine's core-seconds since boot by kind (CPU_KINDS, from /proc/stat); None without /proc."""
+    try:
+        with open("/proc/stat") as fh:
+            fields = fh.readline().split()
+    except OSError:
+        return None
+    tick = os.sysconf("SC_CLK_TCK")
+    return {k: int(v) / tick for k, v in zip(CPU_KINDS, fields[1:1 + len(CPU_KINDS)])}
+
+
+def host_during(before, after, own_cpu_s):
+    """Where the machine's core-seconds went between two cpu_accounts(): busy (user, nice, system, irq,
+    softirq), the part of it not spent by the measured process tree (own_cpu_s: other processes of the
+    shared machine), idle, waiting for I/O, and stolen by the hypervisor (a virtual machine's cores
+    running someone else's work) -- so that a run whose wall time exceeds its CPU time over the cores can
+    be told apart: the cores idle (waiting), busy elsewhere, or taken away.  None without /proc."""
+    if before is None or after is None:
+        return None
+    d = {k: after[k] - before[k] for k in CPU_KINDS}
+    busy = d["user"] + d["nice"] + d["system"] + d["irq"] + d["softirq"]
+    return {"busy_core_s": round(busy, 2), "busy_outside_core_s": round(max(busy - own_cpu_s, 0.0), 2),
+            "idle_core_s": round(d["idle"], 2), "iowait_core_s": round(d["iowait"], 2),
+            "steal_core_s": round(d["steal"], 2)}
+
+
 def one_rule_workflow(tmp):
     """A built one-rule workflow (its no-op is Snakemake's own start-up and nothing of ours)."""
     one = Path(tmp) / "one-rule"
@@ -212,8 +245,9 @@ def one_repeat(tmp, k):
     needs = dag(work)
     rec = {"load_before": {}, "reference_cpu_s": [reference_cpu()]}
     rec["load_before"]["cold"] = os.getloadavg()
-    t0 = time.time()
+    t0, accounts = time.time(), cpu_accounts()
     cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
+    host = host_during(accounts, cpu_accounts(), cold_cpu)
     cpu = traces(Path(tmp) / f"trace-cold-{k}")
     spans = timeline(Path(tmp) / f"trace-cold-{k}", t0, cold)
     wall = {j: b - a for j, (a, b) in spans["jobs"].items()}
@@ -221,7 +255,7 @@ def one_repeat(tmp, k):
                    "jobs_cpu_s": round(sum(v for v in cpu.values() if v), 3),
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
                    "critical_path": critical_path(needs, wall),
-                   "timeline": spans}
+                   "timeline": spans, "host": host}
     noops, floor = [], []
     one = one_rule_workflow(tmp)
     for i in range(3):  # alternating with the one-rule workflow's: the same minutes
@@ -286,8 +320,11 @@ def main():
                  "above_one_rule_s": round(noop["median_s"] - floor["median_s"], 3)},
         "host": {"reference": REFERENCE,
                  "reference_cpu_s": [x for r in reps for x in r["reference_cpu_s"]],
+                 "during_cold_build": [r["cold"]["host"] for r in reps],
                  "about": "CPU time of a fresh interpreter running `reference`, before and after each repeat: "
-                          "how fast the shared host was in those minutes"},
+                          "how fast the shared host was in those minutes; during each cold build, where the "
+                          "machine's core-seconds went (/proc/stat): busy, busy outside the build, idle, "
+                          "waiting for I/O, stolen by the hypervisor"},
         **edits,
         "edit_fig6_script": {**fig6, "jobs": last["edit_fig6_script"]["jobs"]},
         "meets": {"cold_build": cold["median_s"] <= TARGETS["cold_build_s"], "noop": noop["median_s"] <= TARGETS["noop_s"],
