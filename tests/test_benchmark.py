@@ -33,18 +33,25 @@ def test_fixed_step_error_respects_the_first_order_bound(cfg, f64_py):
     assert any(k.startswith("slip") or k.startswith("rolling") for k in out["events"])
 
 
-def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(tmp_path):
-    """bench_pipeline.py compares our no-op with that of a one-rule workflow (Snakemake's own start-up):
-    that workflow is built, so its run does nothing, as ours does."""
+def _bench_pipeline():
+    """workflow/scripts/bench_pipeline.py as a module (a script, not part of the package)."""
     import importlib.util
-    import subprocess
-    import sys
     from pathlib import Path
 
     path = Path(__file__).resolve().parents[1] / "workflow" / "scripts" / "bench_pipeline.py"
     spec = importlib.util.spec_from_file_location("bench_pipeline", path)
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
+    return bench
+
+
+def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(tmp_path):
+    """bench_pipeline.py compares our no-op with that of a one-rule workflow (Snakemake's own start-up):
+    that workflow is built, so its run does nothing, as ours does."""
+    import subprocess
+    import sys
+
+    bench = _bench_pipeline()
     one = bench.one_rule_workflow(tmp_path)
     assert (one / "one.txt").exists()
     r = subprocess.run([sys.executable, "-m", "snakemake", "-j1", "-n"], cwd=one, capture_output=True, text=True)
@@ -53,19 +60,14 @@ def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(
 
 def test_the_pipeline_benchmark_accounts_for_every_core_second_of_the_machine():
     """bench_pipeline.py says where the machine's core-seconds went during a cold build (/proc/stat):
-    a child burning CPU is counted as busy and not as 'busy outside' when it is the measured work, and
-    busy + idle + I/O wait + steal add up to the wall time times the machine's cores."""
-    import importlib.util
+    a child burning CPU is counted as busy, and busy + idle + I/O wait + steal add up to the wall time
+    times the machine's cores."""
     import os
     import subprocess
     import sys
     import time
-    from pathlib import Path
 
-    path = Path(__file__).resolve().parents[1] / "workflow" / "scripts" / "bench_pipeline.py"
-    spec = importlib.util.spec_from_file_location("bench_pipeline", path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
+    bench = _bench_pipeline()
     if bench.cpu_accounts() is None:
         pytest.skip("no /proc/stat")
     with open("/proc/stat") as fh:

@@ -10,8 +10,9 @@ contract in pyproject.toml, run by tests/test_architecture.py):
     outputs    figdata, figures, plots, robustness_plot, fit_plot, mpl (figure data and drawing);
                report, report_md, report_html, report_extra, corrigendum (the errata report), site
                (results/report.html), offline (MathML at build time, the scan for external loads),
-               kernel (the notebook's kernel, without its debugger), captions (every caption in words, for Snakemake's report and the page), studies
-               (parameter studies), manifest (reproducible bytes, the one list of timing files)
+               kernel (the notebook's kernel, without its debugger), captions (every caption in words,
+               for Snakemake's report and the page), studies (parameter studies), manifest
+               (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
                (the equation check), dependencies (which printed equations a reference reads),
                incremental (per-item cache), impact_memo (the impact's memo key), latex_view

@@ -7,8 +7,9 @@ unattended execution never uses it, and its import was about a fifth of the kern
 (a py-spy profile of a cold build; importing ipykernel.ipkernel alone: 0.54-0.70 s with it, 0.35-0.50 s
 without, on a slow host).  ipykernel runs without it when debugpy cannot be imported (its own fallback,
 `_is_debugpy_available`), so the kernel is launched as ipykernel's launcher does, with debugpy marked
-absent.  What the cells print and show is the same (the executed notebook and its HTML are byte-identical
-to those of the standard kernel: tests/test_notebook.py).  A python3 kernel spec other than ipykernel's
+absent.  What the cells print and show, and the notebook's metadata, are those of the standard kernel
+(tests/test_notebook.py runs the same cells under both); the build's results/notebook/ files were
+byte-identical before and after (manifests of clean builds compared).  A python3 kernel spec other than ipykernel's
 (one the user installed under that name) is started as it is.
 """
 
