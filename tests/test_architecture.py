@@ -172,10 +172,17 @@ def test_no_rule_lists_source_files_by_hand():
         assert "src/grainbreak" not in text and "{SRC}" not in text, smk.name
 
 
+#: the scripts of workflow/scripts/ that no rule runs: the pipeline benchmark and its no-op timer
+NOT_RULE_SCRIPTS = {"bench_pipeline.py", "snakemake_phases.py"}
+
+
 def test_scripts_read_the_config_only_through_their_params():
-    for script in (REPO / "workflow" / "scripts").glob("*.py"):
-        if script.name == "bench_pipeline.py":  # not a rule's script
-            continue
+    used = {m for smk in (REPO / "workflow" / "rules").glob("*.smk")
+            for m in re.findall(r'"\.\./scripts/(\w+\.py)"', smk.read_text())}
+    scripts = {p.name for p in (REPO / "workflow" / "scripts").glob("*.py")}
+    assert scripts - used == NOT_RULE_SCRIPTS  # every other script is a rule's
+    for name in sorted(used):
+        script = REPO / "workflow" / "scripts" / name
         text = script.read_text()
         assert "snakemake.config" not in text, script.name
         assert "start(snakemake)" in text, script.name

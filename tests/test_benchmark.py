@@ -83,3 +83,39 @@ def test_the_pipeline_benchmark_accounts_for_every_core_second_of_the_machine():
     total = h["busy_core_s"] + h["idle_core_s"] + h["iowait_core_s"] + h["steal_core_s"]
     assert abs(total - wall * cores) <= 0.1 * wall * cores + 0.05 * cores, (total, wall, cores)
     assert bench.host_during(None, after, own) is None
+
+
+def test_the_no_op_phases_are_timed_in_snakemakes_own_run(tmp_path, monkeypatch):
+    """snakemake_phases.py (bench_pipeline.py's no-op by phase) runs Snakemake's command itself: a built
+    workflow whose Snakefile includes a rule file does nothing, each phase is timed, the included file's
+    time is inside the Snakefile's and the phases fit inside the command's wall time; a workflow that
+    does not parse keeps Snakemake's failing exit code, and bench_pipeline says which command failed."""
+    import subprocess
+    import sys
+
+    from grainbreak.core.slurm import no_cluster_env
+
+    for k, v in no_cluster_env(str(tmp_path / "slurm")).items():  # as bench_pipeline.py's main does
+        monkeypatch.setenv(k, v)
+    bench = _bench_pipeline()
+    wf = tmp_path / "wf"
+    (wf / "rules").mkdir(parents=True)
+    (wf / "Snakefile").write_text('include: "rules/one.smk"\n\nrule all:\n    input:\n        "one.txt",\n')
+    (wf / "rules" / "one.smk").write_text(bench.ONE_RULE)
+    subprocess.run([sys.executable, "-m", "snakemake", "-j1", "-q"], cwd=wf, check=True, capture_output=True)
+    built = (wf / "one.txt").stat().st_mtime_ns
+    ph = bench.noop_phases(wf, tmp_path)
+    assert all(ph[k] is not None and ph[k] >= 0 for k in bench.PHASE_KEYS), ph
+    assert set(ph["rule_files"]) == {"Snakefile", "rules/one.smk"}, ph["rule_files"]
+    assert ph["rule_files"]["rules/one.smk"] <= ph["rule_files"]["Snakefile"] == ph["rule_files_s"]
+    inside = sum(ph[k] for k in bench.PHASE_KEYS if k != "start_and_exit_s")
+    assert inside <= ph["total_s"] + 1e-3 and ph["total_s"] <= ph["outside_s"], ph
+    assert (wf / "one.txt").stat().st_mtime_ns == built  # a no-op: nothing was run again
+    med = bench.phase_medians([ph, ph])
+    assert med["rule_files"]["rules/one.smk"] == round(ph["rule_files"]["rules/one.smk"], 3)
+
+    (wf / "rules" / "one.smk").write_text("rule broken\n")
+    r = subprocess.run([sys.executable, str(bench.PHASES), "-j1"], cwd=wf, capture_output=True, text=True)
+    assert r.returncode == 1, r.stdout + r.stderr
+    with pytest.raises(SystemExit, match="snakemake_phases.py in .* failed"):
+        bench.noop_phases(wf, tmp_path)

@@ -25,12 +25,17 @@ from grainbreak.core.memo import (
     file_digests,
     tree_digest,
 )
+from grainbreak.core.quickexit import quick_exit_after_noop
 from grainbreak.core.ratelimit import rate_limit_off
 from grainbreak.core.selection import greedy_selection
 from grainbreak.core.yamlio import read_yaml
 from grainbreak.model.parameters import figure_sets
 from grainbreak.paper.files import PRINTED_USED, validate_paper
 from grainbreak.verify.lammps.settings import BASE_SETTINGS, REPEAT_SETTINGS
+
+# A run with nothing to do (the no-op) ends without Python's teardown of Snakemake's interpreter, which
+# has nothing left to write (grainbreak.core.quickexit; GRAINBREAK_QUICK_EXIT=0 keeps Python's exit).
+quick_exit_after_noop()
 
 
 def refuse(exc):

@@ -11,7 +11,11 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     and over the whole process tree (Snakemake included).  Each rule's Snakemake benchmark: file
     (results/benchmarks/rules/) has its sampled figures too;
   * no-op: `snakemake -j2` with nothing to do (Snakemake's start-up is most of it, and it imports every
-    installed executor plugin: the file records which are installed);
+    installed executor plugin: the file records which are installed), also with Python's own exit
+    (GRAINBREAK_QUICK_EXIT=0: grainbreak.core.quickexit off); and where its time goes, ours
+    and the one-rule workflow's (below) side by side, by phase: importing Snakemake, its command line
+    and plugins, reading the rule files (each file's time), building the DAG, the rest, and the
+    interpreter's start and exit (workflow/scripts/snakemake_phases.py, which runs the same command);
   * edit one equation, twice: a `note:` of paper/equations/eq30.yaml changed (the issue's example),
     then a formula of it (a sign of its first item): the jobs that run again, the items the audit
     checks again (the others come from its per-item cache, grainbreak.audit.incremental), the time
@@ -48,6 +52,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "src"))
 
+from grainbreak.core.quickexit import ENV as QUICK_EXIT_ENV  # noqa: E402
 from grainbreak.core.slurm import no_cluster_env  # noqa: E402
 CORES = 2  # the README's command, `snakemake -j2`: the jobs it runs at once
 TARGETS = {"cold_build_s": 15.0, "noop_s": 1.0, "edit_equation_report_s": 3.0}
@@ -60,6 +65,8 @@ REPORT = "results/errata/errata.html"
 MEMO_LAST_RUN = ".snakemake/grainbreak/last_run"  # grainbreak.core.memo: the audit's last run
 #: a fixed workload whose CPU time tells how fast the host is at the minute of a measurement
 REFERENCE = "import numpy, sympy, matplotlib.pyplot"
+PHASES = ROOT / "workflow/scripts/snakemake_phases.py"
+PHASE_KEYS = ("import_s", "command_line_s", "rule_files_s", "dag_s", "after_dag_s", "start_and_exit_s")
 ONE_RULE = 'rule one:\n    output:\n        "one.txt",\n    shell:\n        "touch {output}"\n'
 
 
@@ -87,10 +94,10 @@ def _mtime(path):
         return None
 
 
-def snakemake(cwd, *args, trace=None, watch=None):
+def snakemake(cwd, *args, trace=None, watch=None, extra_env=None):
     """Run `snakemake -j2 ARGS` in cwd: (wall s, CPU s of the process tree, jobs run, s until `watch`
     (a file) was rewritten or None)."""
-    env = dict(os.environ)
+    env = {**os.environ, **(extra_env or {})}
     if trace:
         env["GRAINBREAK_TRACE"] = str(trace)
     before = _mtime(cwd / watch) if watch else None
@@ -166,6 +173,30 @@ def one_rule_workflow(tmp):
     (one / "Snakefile").write_text(ONE_RULE)
     snakemake(one)
     return one
+
+
+def noop_phases(cwd, tmp):
+    """One no-op `snakemake -j2` in cwd through workflow/scripts/snakemake_phases.py: its phases (s),
+    and the interpreter's start and exit (the command's wall time from outside less the phases)."""
+    out = Path(tmp) / "phases.json"
+    env = {**os.environ, "GRAINBREAK_PHASES": str(out)}
+    t = time.perf_counter()
+    r = subprocess.run([sys.executable, str(PHASES), f"-j{CORES}"], cwd=cwd, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t
+    if r.returncode != 0:
+        raise SystemExit(f"{PHASES.name} in {cwd} failed:\n{(r.stdout + r.stderr)[-3000:]}")
+    ph = json.loads(out.read_text())
+    ph["outside_s"] = round(wall, 4)
+    ph["start_and_exit_s"] = round(wall - ph["total_s"], 4)
+    return ph
+
+
+def phase_medians(runs):
+    """Median of each phase (and of each rule file's time) over runs of noop_phases."""
+    med = {k: round(statistics.median(r[k] for r in runs), 3) for k in PHASE_KEYS + ("outside_s",)}
+    files = sorted({f for r in runs for f in r["rule_files"]})
+    med["rule_files"] = {f: round(statistics.median(r["rule_files"].get(f, 0.0) for r in runs), 3) for f in files}
+    return med
 
 
 def job_name(rule, wildcards):
@@ -256,13 +287,18 @@ def one_repeat(tmp, k):
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
                    "critical_path": critical_path(needs, wall),
                    "timeline": spans, "host": host}
-    noops, floor = [], []
+    noops, floor, python_exit = [], [], []
     one = one_rule_workflow(tmp)
     for i in range(3):  # alternating with the one-rule workflow's: the same minutes
         rec["load_before"][f"noop{i}"] = os.getloadavg()
         noops.append(snakemake(work)[0])
         floor.append(snakemake(one)[0])
-    rec["noop"], rec["one_rule_noop"] = noops, floor
+        python_exit.append(snakemake(work, extra_env={QUICK_EXIT_ENV: "0"})[0])
+    rec["noop"], rec["one_rule_noop"], rec["noop_python_exit"] = noops, floor, python_exit
+    rec["noop_phases"], rec["one_rule_phases"] = [], []
+    for i in range(3):  # where the time goes, alternating as well
+        rec["noop_phases"].append(noop_phases(work, tmp))
+        rec["one_rule_phases"].append(noop_phases(one, tmp))
     eq = work / EQUATION
     for kind, (old, new) in EDITS.items():
         text = eq.read_text()
@@ -300,12 +336,15 @@ def main():
     cold = spread([r["cold"]["s"] for r in reps])
     noop = spread([x for r in reps for x in r["noop"]])
     floor = spread([x for r in reps for x in r["one_rule_noop"]])
+    python_exit = spread([x for r in reps for x in r["noop_python_exit"]])
     edits = {}
     for kind in EDITS:
         edits[kind] = {"file": EQUATION, "edit": EDITS[kind], "report_rebuilt": spread([r[kind]["report_s"] for r in reps]),
                        "whole_run": spread([r[kind]["s"] for r in reps]), "jobs": last[kind]["jobs"],
                        "items_checked": last[kind]["items_checked"], "items_from_cache": last[kind]["items_from_cache"]}
     fig6 = spread([r["edit_fig6_script"]["s"] for r in reps])
+    ours = phase_medians([x for r in reps for x in r["noop_phases"]])
+    base = phase_medians([x for r in reps for x in r["one_rule_phases"]])
     per_job = last["cold"]["per_job"]
     out = {
         "about": __doc__.split("\n\n")[0],
@@ -317,7 +356,13 @@ def main():
                                  "process_tree": [r["cold"]["process_tree_cpu_s"] for r in reps]},
                        "per_job": dict(sorted(per_job.items(), key=lambda kv: -(kv[1]["cpu_s"] or 0)))},
         "noop": {**noop, "one_rule_workflow": floor,
-                 "above_one_rule_s": round(noop["median_s"] - floor["median_s"], 3)},
+                 # the same no-op with Python's own exit (the interpreter torn down): GRAINBREAK_QUICK_EXIT=0
+                 "python_exit": python_exit,
+                 "above_one_rule_s": round(noop["median_s"] - floor["median_s"], 3),
+                 "phases": {"ours": ours, "one_rule_workflow": base,
+                            "above_one_rule_s": {k: round(ours[k] - base[k], 3) for k in PHASE_KEYS},
+                            "about": "medians of runs through workflow/scripts/snakemake_phases.py (its docstring "
+                                     "defines the phases), alternating with the one-rule workflow's"}},
         "host": {"reference": REFERENCE,
                  "reference_cpu_s": [x for r in reps for x in r["reference_cpu_s"]],
                  "during_cold_build": [r["cold"]["host"] for r in reps],
