@@ -3,8 +3,9 @@
     GRAINBREAK_PHASES=phases.json python workflow/scripts/snakemake_phases.py -j2
 
 For the no-op of workflow/scripts/bench_pipeline.py, run in a built workflow (ours, and a one-rule
-workflow beside it): the command is Snakemake's own (`snakemake.cli.main` with these arguments), timed
-at four points of its run, so that the part of the no-op above Snakemake's start-up can be told apart:
+workflow beside it): the command is Snakemake's own (`snakemake.cli.main` with these arguments), with
+the clock read where each phase begins and ends, so that the part of the no-op above Snakemake's
+start-up can be told apart:
 
   * `import_s`: importing `snakemake.cli` (everything Snakemake loads before it reads an argument);
   * `command_line_s`: from there to the first rule file: the arguments, the plugin registries (every
