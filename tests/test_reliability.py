@@ -3,6 +3,9 @@
 * Two clean builds (conftest `clean_build` and one more here, in another folder) give the same
   bytes for every file under results/ but the named timing files (grainbreak.manifest.NOT_REPRODUCIBLE),
   and results/manifest.json lists exactly that: every other file with its sha256, the timings flagged.
+  The second build runs every job in a fresh process of its own (GRAINBREAK_JOB_SERVER=0), the first
+  forks most of them from the job server (grainbreak.core.jobserver, tests/test_jobserver.py): the
+  server changes no byte.
 * A build killed with SIGKILL (the whole process group) at several points is refused as it is
   (stale lock; incomplete outputs named by Snakemake's incomplete-file tracking), and after
   `snakemake --unlock` + `snakemake -j2 --rerun-incomplete` it ends with the same artefacts as a
@@ -28,6 +31,7 @@ from pathlib import Path
 import pytest
 from repo_copy import copy_repo, env_for, snakemake, tree_hashes
 
+from grainbreak.core import jobserver
 from grainbreak.outputs import manifest
 
 pytestmark = pytest.mark.slow
@@ -40,7 +44,7 @@ def reproducible(hashes: dict) -> dict:
 @pytest.fixture(scope="module")
 def second_build(tmp_path_factory):
     work = copy_repo(tmp_path_factory.mktemp("second_build"))
-    r = snakemake(work, "-j2")
+    r = snakemake(work, "-j2", env={jobserver.SWITCH_ENV: "0"})  # no job server (the first build has one)
     assert r.returncode == 0, r.output[-5000:]
     return work
 

@@ -249,7 +249,29 @@ ROBUSTNESS_SAMPLE = tuple(
 # last job and re-runs the job selection once a second while jobs wait for a core; a local run starts
 # at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).  The jobs are
 # selected greedily: the default integer program (CBC) sometimes takes its full 10 s time limit when
-# the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).
+# the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).  A local run of at least
+# a few jobs forks them from a job server that has imported numpy, sympy and matplotlib once
+# (grainbreak.core.jobserver; GRAINBREAK_JOB_SERVER=0 runs each job in a fresh process); it is stopped
+# when the run ends.
+JOB_SERVER = []
+
+
 onstart:
     rate_limit_off(workflow)
     greedy_selection(workflow)
+    # imported here: a no-op does not need it
+    from grainbreak.core.forkserver import start_server
+
+    JOB_SERVER.append(start_server(workflow, SRC))
+
+
+onsuccess:
+    for server in JOB_SERVER:
+        if server is not None:
+            server.stop()
+
+
+onerror:
+    for server in JOB_SERVER:
+        if server is not None:
+            server.stop()

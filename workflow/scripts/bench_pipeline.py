@@ -7,9 +7,12 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     time (from its process's start to its end) and CPU time (user + system of the job's process and
     its children), both recorded by grainbreak.core.jobs under GRAINBREAK_TRACE; the timeline (when
     each job ran, the core-seconds with no job on them); the critical path of the DAG (the longest
-    chain of job wall times: the build time with unlimited cores); the CPU time summed over the jobs
-    and over the whole process tree (Snakemake included).  Each rule's Snakemake benchmark: file
-    (results/benchmarks/rules/) has its sampled figures too;
+    chain of job wall times: the build time with unlimited cores); the CPU time summed over the jobs,
+    that of the job server (grainbreak.core.jobserver: the imports it did once for the jobs it forked,
+    which are listed; a forked job's CPU time is the fork's own, without them) and that of the whole
+    process tree (Snakemake and the server included).  Each rule's Snakemake benchmark: file
+    (results/benchmarks/rules/) has its sampled figures too (of the waiting process alone, for a
+    forked job);
   * no-op: `snakemake -j2` with nothing to do (Snakemake's start-up is most of it, and it imports every
     installed executor plugin: the file records which are installed), also with Python's own exit
     (GRAINBREAK_QUICK_EXIT=0: grainbreak.core.quickexit off); and where its time goes, ours
@@ -52,6 +55,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "src"))
 
+from grainbreak.core.jobserver import JOB_SERVER_DIR  # noqa: E402
 from grainbreak.core.quickexit import ENV as QUICK_EXIT_ENV  # noqa: E402
 from grainbreak.core.slurm import no_cluster_env  # noqa: E402
 CORES = 2  # the README's command, `snakemake -j2`: the jobs it runs at once
@@ -248,6 +252,11 @@ def traces(trace):
     return {r["job"]: r.get("cpu_s") for r in _records(trace)}
 
 
+def job_servers(trace):
+    """The records of the run's job servers (grainbreak.core.jobserver): CPU (their imports), forks."""
+    return [json.loads(f.read_text()) for f in sorted((Path(trace) / JOB_SERVER_DIR).glob("*.json"))]
+
+
 def timeline(trace, t0, total, cores=CORES):
     """When each job's process ran (s after the build started at epoch t0), and what the job-less time
     costs: the cores idle while fewer than `cores` job processes ran (Snakemake's own start-up, the gaps
@@ -280,10 +289,14 @@ def one_repeat(tmp, k):
     cold, cold_cpu, cold_jobs, _ = snakemake(work, trace=Path(tmp) / f"trace-cold-{k}")
     host = host_during(accounts, cpu_accounts(), cold_cpu)
     cpu = traces(Path(tmp) / f"trace-cold-{k}")
+    servers = job_servers(Path(tmp) / f"trace-cold-{k}")
+    forked = sorted(r["job"] for r in _records(Path(tmp) / f"trace-cold-{k}") if r.get("forked"))
     spans = timeline(Path(tmp) / f"trace-cold-{k}", t0, cold)
     wall = {j: b - a for j, (a, b) in spans["jobs"].items()}
     rec["cold"] = {"s": cold, "jobs": cold_jobs, "process_tree_cpu_s": round(cold_cpu, 3),
                    "jobs_cpu_s": round(sum(v for v in cpu.values() if v), 3),
+                   "job_server": {"cpu_s": round(sum(r["cpu_s"] for r in servers), 3),
+                                  "forks": sum(r["forks"] for r in servers), "forked_jobs": forked},
                    "per_job": {j: {"wall_s": round(wall.get(j, 0.0), 3), "cpu_s": cpu.get(j)} for j in sorted(cpu)},
                    "critical_path": critical_path(needs, wall),
                    "timeline": spans, "host": host}
@@ -353,7 +366,9 @@ def main():
                        "timeline": last["cold"]["timeline"],
                        "idle_core_s": [r["cold"]["timeline"]["idle_core_s"] for r in reps],
                        "cpu_s": {"jobs_sum": [r["cold"]["jobs_cpu_s"] for r in reps],
+                                 "job_server": [r["cold"]["job_server"]["cpu_s"] for r in reps],
                                  "process_tree": [r["cold"]["process_tree_cpu_s"] for r in reps]},
+                       "forked_jobs": last["cold"]["job_server"]["forked_jobs"],
                        "per_job": dict(sorted(per_job.items(), key=lambda kv: -(kv[1]["cpu_s"] or 0)))},
         "noop": {**noop, "one_rule_workflow": floor,
                  # the same no-op with Python's own exit (the interpreter torn down): GRAINBREAK_QUICK_EXIT=0

@@ -24,6 +24,7 @@ import socket
 import sys
 import time
 
+from . import jobserver
 from .errors import GrainbreakError, report_line
 
 __all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "in_job", "Recording", "one_line_errors"]
@@ -111,8 +112,12 @@ def in_job() -> bool:
 
 
 def start(snakemake) -> dict:
-    """Redirect stderr to the rule's log and return the job's configuration (a dict)."""
+    """Redirect stderr to the rule's log and return the job's configuration (a dict).  First, a job of
+    a local run with a job server is handed over to it (grainbreak.core.jobserver): this process then
+    waits for the server's fork of the job and ends with its exit status, and the fork runs the script
+    from its first line, this function included, and goes on past this point."""
     global _IN_JOB
+    jobserver.delegate(getattr(snakemake, "threads", 1))
     _IN_JOB = True
     sys.stderr = open(snakemake.log[0], "w")
     sys.excepthook = one_line_errors(sys.stderr)
@@ -131,7 +136,7 @@ def start(snakemake) -> dict:
             t = os.times()
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
-                           "config_reads": sorted(reads),
+                           "config_reads": sorted(reads), "forked": jobserver.forked(),
                            # wall clock (s since the epoch): the process's start and the record's writing
                            "started": _process_started(), "ended": round(time.time(), 3),
                            "cpu_s": round(t.user + t.system + t.children_user + t.children_system, 3)},

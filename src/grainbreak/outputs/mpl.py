@@ -10,7 +10,8 @@ interpreter (medians of 10 alternating runs, on a host where the reference workl
 workflow/scripts/bench_pipeline.py took 1.4-1.7 s), spent on help() texts that a job never shows.
 In a job kwdoc returns one line instead; the signatures of set() and everything drawn are unchanged
 (tests/test_mpl.py: the bytes of a figure with and without).  Elsewhere (an interactive session, the
-notebook's kernel) matplotlib is left as it is.
+notebook's kernel) matplotlib is left as it is, and so it is in a job forked from the job server
+(grainbreak.core.jobserver), which imported matplotlib once, before any job, as it is.
 """
 
 from __future__ import annotations

@@ -1,0 +1,271 @@
+"""The job server's own side (grainbreak.core.jobserver says what it is for and how a run uses it):
+the process that imports PRELOAD once, listens on its socket and forks each job it is handed; and the
+workflow's hooks that start and stop it (workflow/rules/common.smk: onstart, onsuccess, onerror).
+
+Limits: Linux (fork, SCM_RIGHTS, prctl); one thread, so that no lock is held at a fork.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import gc
+import importlib
+import json
+import os
+import selectors
+import signal
+import socket
+import struct
+import sys
+import tempfile
+import time
+
+from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
+                        SWITCH_ENV, line, mark_forked)
+
+__all__ = ["Server", "serve", "Handle", "start_server"]
+
+
+def _pdeathsig():
+    """Have the kernel kill this process when its parent (the server) dies (Linux; else nothing)."""
+    with contextlib.suppress(Exception):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+
+
+def _exit_code(exc: SystemExit) -> int:
+    code = exc.code
+    if code is None:
+        return 0
+    if isinstance(code, int):
+        return code
+    sys.stderr.write(f"{code}\n")
+    return 1
+
+
+def _run_job(request, fds, close):
+    """In the fork: take over the job's descriptors and state, run its script, exit with its status."""
+    mark_forked()
+    signal.set_wakeup_fd(-1)
+    for sig in (signal.SIGCHLD, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    for fd in close:
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _pdeathsig()
+    for target, fd in enumerate(fds):
+        os.dup2(fd, target)
+        os.close(fd)
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.reconfigure(line_buffering=stream.isatty())
+    os.chdir(request["cwd"])
+    os.umask(request["umask"])
+    os.environ.clear()
+    os.environ.update(request["env"])
+    sys.argv[:] = request["argv"]
+    sys.path[:] = request["path"]
+    if "random" in sys.modules:
+        sys.modules["random"].seed()
+    # the job's grainbreak modules are those its script imports (its trace, grainbreak.core.jobs, lists
+    # them against the rule's code inputs): this module is the server's, not the job's
+    sys.modules.pop(__name__, None)
+    import runpy
+
+    code = 0
+    try:
+        runpy.run_path(request["script"], run_name="__main__")
+    except SystemExit as exc:
+        code = _exit_code(exc)
+    except BaseException:  # as Python does at the top level: the hook (the job's, once it set one), 1
+        sys.excepthook(*sys.exc_info())
+        code = 1
+    import atexit
+
+    try:
+        atexit._run_exitfuncs()
+    finally:
+        for stream in (sys.stdout, sys.stderr, sys.__stdout__, sys.__stderr__):
+            with contextlib.suppress(Exception):
+                stream.flush()
+        os._exit(code)
+
+
+class Server:
+    """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
+    a fork (the loop forks between its own steps)."""
+
+    def __init__(self, path, parent):
+        self.path, self.parent = path, parent
+        self.jobs = {}  # pid -> connection
+        self.stopping = False
+        self.t0 = time.perf_counter()
+        self.forks = 0
+
+    def _stop(self, sig, frame):
+        self.stopping = True
+
+    def run(self, preload=PRELOAD):
+        os.environ.update(ONE_THREAD)
+        for name in preload:
+            try:
+                importlib.import_module(name)
+            except Exception as exc:  # a library missing here is imported by the job that needs it
+                line(f"could not preload {name}: {exc}")
+        # what is loaded now is left out of the forks' garbage collections (and so is not copied into
+        # each of them by the collector's touching it): Python's advice for a server that forks
+        gc.collect()
+        gc.freeze()
+        ready = self.path + ".new"
+        listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        listener.bind(ready)
+        listener.listen(64)
+        os.rename(ready, self.path)  # the socket appears only now: a job before this runs by itself
+        wake_r, wake_w = os.pipe()
+        os.set_blocking(wake_w, False)
+        os.set_blocking(wake_r, False)
+        signal.set_wakeup_fd(wake_w)
+        signal.signal(signal.SIGCHLD, lambda s, f: None)
+        signal.signal(signal.SIGTERM, self._stop)
+        # Ctrl-C reaches the whole process group: the jobs take it as they would without a server, and
+        # Snakemake, which then stops the server (onerror) once they are done
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        sel = selectors.DefaultSelector()
+        sel.register(listener, selectors.EVENT_READ, "accept")
+        sel.register(wake_r, selectors.EVENT_READ, "wake")
+        try:
+            while not self.stopping and os.getppid() == self.parent:
+                for key, _ in sel.select(timeout=1.0):
+                    if key.data == "accept":
+                        self._accept(listener, sel, [listener.fileno(), wake_r, wake_w, sel.fileno()])
+                    elif key.data == "wake":
+                        with contextlib.suppress(OSError):
+                            os.read(wake_r, 512)
+                    else:  # a waiting process closed its end: it is gone, so goes its job
+                        pid = key.data
+                        sel.unregister(key.fileobj)
+                        with contextlib.suppress(OSError):
+                            os.kill(pid, signal.SIGKILL)
+                self._reap(sel)
+        finally:
+            for pid in list(self.jobs):
+                with contextlib.suppress(OSError):
+                    os.kill(pid, signal.SIGKILL)
+            with contextlib.suppress(OSError):
+                os.unlink(self.path)
+            with contextlib.suppress(OSError):
+                os.rmdir(os.path.dirname(self.path))
+            self._record()
+
+    def _accept(self, listener, sel, server_fds):
+        conn, _ = listener.accept()
+        try:
+            msg, fds, _, _ = socket.recv_fds(conn, HEADER.size, 3)
+            (size,) = HEADER.unpack(msg)
+            body = b""
+            while len(body) < size:
+                chunk = conn.recv(size - len(body))
+                if not chunk:
+                    raise OSError("short request")
+                body += chunk
+            request = json.loads(body)
+        except (OSError, ValueError, struct.error):
+            conn.close()
+            return
+        if len(fds) != 3:
+            for fd in fds:
+                os.close(fd)
+            conn.close()
+            return
+        for stream in (sys.stdout, sys.stderr):
+            stream.flush()
+        others = [c.fileno() for c in self.jobs.values()]
+        pid = os.fork()
+        if pid == 0:
+            _run_job(request, fds, server_fds + others + [conn.fileno()])
+        for fd in fds:
+            os.close(fd)
+        self.forks += 1
+        self.jobs[pid] = conn
+        sel.register(conn, selectors.EVENT_READ, pid)
+        with contextlib.suppress(OSError):
+            conn.sendall(f"started {pid}\n".encode())
+
+    def _reap(self, sel):
+        while self.jobs:
+            try:
+                pid, status = os.waitpid(-1, os.WNOHANG)
+            except ChildProcessError:
+                return
+            if pid == 0:
+                return
+            conn = self.jobs.pop(pid, None)
+            if conn is None:
+                continue
+            with contextlib.suppress(KeyError, ValueError):
+                sel.unregister(conn)
+            with contextlib.suppress(OSError):
+                conn.sendall(f"exit {os.waitstatus_to_exitcode(status)}\n".encode())
+            conn.close()
+
+    def _record(self):
+        trace = os.environ.get("GRAINBREAK_TRACE")
+        if not trace:
+            return
+        t = os.times()
+        folder = os.path.join(trace, JOB_SERVER_DIR)
+        with contextlib.suppress(OSError):
+            os.makedirs(folder, exist_ok=True)
+            with open(os.path.join(folder, f"{os.getpid()}.json"), "w") as fh:
+                json.dump({"job": JOB_SERVER_RECORD, "preload": list(PRELOAD), "forks": self.forks,
+                           "wall_s": round(time.perf_counter() - self.t0, 3),
+                           "cpu_s": round(t.user + t.system, 3)}, fh, indent=1, sort_keys=True)
+
+
+def serve(path, parent):
+    """The server's program (started by `start_server`): preload, listen at `path`, fork jobs until
+    SIGTERM or until its parent (Snakemake) is gone."""
+    Server(path, parent).run()
+
+
+class Handle:
+    """The running server of this Snakemake process: its process and its socket."""
+
+    def __init__(self, proc, path):
+        self.proc, self.path = proc, path
+
+    def stop(self):
+        """Stop the server (SIGTERM: it kills the forks still running and removes its socket) and wait."""
+        os.environ.pop(SOCKET_ENV, None)
+        if self.proc.poll() is None:
+            self.proc.terminate()
+        try:
+            self.proc.wait(timeout=10)
+        except Exception:
+            self.proc.kill()
+            self.proc.wait()
+
+
+def start_server(workflow, src) -> Handle | None:
+    """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used."""
+    if os.environ.get(SWITCH_ENV) == "0" or not getattr(workflow, "local_exec", False):
+        return None
+    if os.environ.get("SLURM_JOB_ID") or not hasattr(socket, "send_fds") or not hasattr(os, "fork"):
+        return None
+    dag = getattr(workflow, "dag", None)
+    try:
+        n = sum(1 for _ in dag.needrun_jobs())
+    except Exception:
+        n = 0
+    if n < MIN_JOBS:
+        return None
+    import subprocess
+
+    path = os.path.join(tempfile.mkdtemp(prefix="grainbreak-jobs-"), "socket")
+    code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
+            f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()})")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL)
+    os.environ[SOCKET_ENV] = path
+    return Handle(proc, path)

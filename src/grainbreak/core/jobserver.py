@@ -1,0 +1,166 @@
+"""The job server of a local run: one process that has imported the heavy libraries once and forks a
+copy of itself for each job, so that the jobs do not each import numpy, sympy and matplotlib again.
+
+Every job of the workflow is its own Python process (Snakemake's `script:`), and most of them begin
+by importing the same libraries: numpy, matplotlib, sympy, scipy.optimize.  On this 2-core machine
+that was about a third of the CPU time of a cold build (a py-spy profile of every process: README,
+"Build speed").  A fork of a process that has already imported them starts with them in memory.
+
+How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.forkserver):
+  * `onstart` (Snakemake calls it only when jobs are to run: not for a no-op or a dry run, not with
+    --no-hooks) starts the server when the executor is local, the run has at least MIN_JOBS jobs and
+    the environment does not set GRAINBREAK_JOB_SERVER=0.  The server imports PRELOAD (only
+    third-party libraries: no module of grainbreak but this one's package, which every job imports
+    anyway, so a job's trace of the grainbreak modules it ran is what it was), then listens on a Unix
+    socket in a fresh private directory, whose path it puts in SOCKET_ENV for the jobs;
+    `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).
+  * A job's script calls grainbreak.core.jobs.start() first thing.  When SOCKET_ENV names a socket
+    that answers, start() hands the job over (`delegate`): it sends the server its script (Snakemake's
+    temporary file: the preamble with the pickled `snakemake` object, then the rule's script), its
+    argv, working directory, environment, umask and its stdin, stdout and stderr (the descriptors
+    themselves), and waits.  The server forks; the fork takes those over and runs the script from its
+    first line as `__main__`, as `python <script>` would, and its exit status becomes the waiting
+    process's.  SIGTERM and SIGHUP sent to the waiting process are passed on to the fork (Ctrl-C's SIGINT
+    reaches the fork itself: it is in Snakemake's process group, as the job would be); if the waiting
+    process dies, the server kills the fork; if the server dies, the fork is killed (PR_SET_PDEATHSIG)
+    and the waiting process fails with one line.  A killed run can leave the socket's folder behind
+    (an empty `grainbreak-jobs-*` under the temporary directory).
+  * Anything else runs the job in its own process, as before: no server (a cluster executor, a run of
+    fewer than MIN_JOBS jobs, GRAINBREAK_JOB_SERVER=0, a job started before the server was ready --
+    the socket appears only once PRELOAD is imported), a job with more than one thread (Snakemake sets
+    the BLAS thread counts of a job's environment from its threads; the server's libraries were loaded
+    for one), a job inside a SLURM allocation.
+
+What changes and what does not: the jobs' outputs are the same bytes (the figures, the report and the
+derivation of a build with the server against one without: results/manifest.json,
+tests/test_jobserver.py).  A job's CPU time, as its trace (grainbreak.core.jobs) or its usage record
+reports it, is the fork's own -- the imports are paid once, by the server, whose CPU time the trace
+records as JOB_SERVER_RECORD (in JOB_SERVER_DIR).  Snakemake's `benchmark:` files sample the process tree of the waiting
+process, which the fork is not part of: their wall time is the job's, their CPU time and memory are
+the waiting process's only.
+
+Limits: Linux (fork, SCM_RIGHTS, prctl); a job whose script imports something heavy before calling
+start() imports it twice (the workflow's scripts do not: tests/test_jobserver.py).  The fork shares
+the server's hash seed and its random module's state (a job that needs randomness seeds it itself).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import signal
+import socket
+import struct
+import sys
+
+__all__ = ["SOCKET_ENV", "SWITCH_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR", "ONE_THREAD",
+           "HEADER", "delegate", "forked", "mark_forked", "line"]
+
+#: the socket of the run's job server (set by the workflow's onstart for its jobs)
+SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
+#: set to 0 to run every job in its own fresh process
+SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
+#: what the server imports before it listens: the libraries most jobs import
+PRELOAD = ("numpy", "yaml", "sympy", "scipy.optimize", "matplotlib", "matplotlib.pyplot",
+           "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
+           "snakemake.iocontainers", "snakemake.logging")
+#: the fewest jobs of a run for which a server is started (it costs its imports once)
+MIN_JOBS = 4
+#: the name of the server's record, and the folder of a GRAINBREAK_TRACE directory it is written to
+#: (one file per server, named by its pid; the jobs' records are the directory's own *.json)
+JOB_SERVER_RECORD = "(job server)"
+JOB_SERVER_DIR = "job_server"
+#: the thread counts Snakemake sets in a job's environment (shell.py), for one thread
+ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_NUM_THREADS",
+                               "MKL_NUM_THREADS", "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")}
+
+HEADER = struct.Struct("!I")
+_FORKED = False  # this process is a fork of the server, running a job
+
+
+def forked() -> bool:
+    """Whether this process is a job forked by the server."""
+    return _FORKED
+
+
+def mark_forked() -> None:
+    """Called in a fork of the server (grainbreak.core.forkserver) before it runs the job's script."""
+    global _FORKED
+    _FORKED = True
+
+
+def line(msg):
+    """One line on the process's own stderr: `grainbreak: job server: <msg>`."""
+    sys.__stderr__.write(f"grainbreak: job server: {msg}\n")
+    sys.__stderr__.flush()
+
+
+# ----------------------------------------------------------------------------------------- the job side
+
+def _readline(sock):
+    data = b""
+    while not data.endswith(b"\n"):
+        try:
+            chunk = sock.recv(64)
+        except InterruptedError:
+            continue
+        if not chunk:
+            return None
+        data += chunk
+    return data.decode().strip()
+
+
+def delegate(threads=1) -> None:
+    """Hand this job over to the run's job server and end with the fork's exit status; return (and let
+    the job run here) when there is no server to take it (module docstring)."""
+    path = os.environ.get(SOCKET_ENV)
+    if (not path or _FORKED or os.environ.get(SWITCH_ENV) == "0" or threads != 1
+            or os.environ.get("SLURM_JOB_ID")):
+        return
+    script = os.path.abspath(sys.argv[0]) if sys.argv and sys.argv[0] else ""
+    if not os.path.isfile(script):
+        return
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        sock.connect(path)
+        umask = os.umask(0)
+        os.umask(umask)
+        request = json.dumps({"script": script, "argv": sys.argv, "cwd": os.getcwd(), "path": sys.path,
+                              "env": dict(os.environ), "umask": umask}).encode()
+        socket.send_fds(sock, [HEADER.pack(len(request))], [0, 1, 2])
+        sock.sendall(request)
+        started = _readline(sock)
+    except OSError:
+        started = None
+    if not started or not started.startswith("started "):
+        sock.close()
+        return  # the server did not take it: run here
+    pid = int(started.split()[1])
+
+    def forward(sig, frame):
+        with contextlib.suppress(OSError):
+            os.kill(pid, sig)
+
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, forward)
+    # Ctrl-C: the terminal sends SIGINT to the whole process group, the fork included
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        status = _readline(sock)
+    except OSError:
+        status = None
+    if status is None or not status.startswith("exit "):
+        line(f"lost the job's process {pid} (the server ended before it did)")
+        os._exit(1)
+    code = int(status.split()[1])
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    if code < 0:  # the fork was killed by a signal: so is this process
+        with contextlib.suppress(OSError, ValueError):  # (SIGKILL and SIGSTOP have no handler to reset)
+            signal.signal(-code, signal.SIG_DFL)
+        os.kill(os.getpid(), -code)
+    os._exit(code)
+
+

@@ -1,0 +1,275 @@
+"""The job server (grainbreak.core.jobserver, grainbreak.core.forkserver): a job handed over to it runs in a fork that has the
+caller's working directory, arguments, environment, umask and standard streams, and the caller ends
+with the fork's exit status; a caller that dies takes its fork with it, and so does a server that dies;
+without a server (or with it switched off) a job runs in its own process.  In the clean build most
+jobs ran in forks, and a build without the server gives the same bytes (tests/test_reliability.py,
+whose second build runs with GRAINBREAK_JOB_SERVER=0)."""
+
+from __future__ import annotations
+
+import ast
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from grainbreak.core import forkserver, jobserver
+
+REPO = Path(__file__).resolve().parent.parent
+SRC = REPO / "src"
+
+JOB = f"""
+import json, os, signal, sys, time
+sys.path.insert(0, {str(SRC)!r})
+from grainbreak.core import forkserver, jobserver
+jobserver.delegate(int(os.environ.get("PROBE_THREADS", "1")))
+mode = sys.argv[1]
+umask = os.umask(0); os.umask(umask)
+print(json.dumps({{"forked": jobserver.forked(), "pid": os.getpid(), "cwd": os.getcwd(), "argv": sys.argv,
+                  "probe": os.environ.get("PROBE"), "umask": umask,
+                  "stdin": sys.stdin.read() if mode == "stdin" else None}}))
+sys.stdout.flush()
+sys.stderr.write("to stderr\\n")
+if mode == "exit3":
+    sys.exit(3)
+if mode == "raise":
+    raise ValueError("boom")
+if mode == "killed":
+    os.kill(os.getpid(), signal.SIGKILL)
+if mode == "sleep":
+    with open(sys.argv[2], "w") as fh:
+        fh.write(str(os.getpid()))
+    time.sleep(120)
+"""
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    try:  # a zombie is not alive
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _wait(cond, timeout=20.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if cond():
+            return True
+        time.sleep(0.02)
+    return False
+
+
+@pytest.fixture()
+def server(tmp_path):
+    """A job server (preloading only json, to be quick) at tmp_path/s/socket, child of this process."""
+    folder = tmp_path / "s"
+    folder.mkdir()
+    path = folder / "socket"
+    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
+            f"Server({str(path)!r}, os.getppid()).run(preload=('json',))")
+    proc = subprocess.Popen([sys.executable, "-c", code])
+    assert _wait(path.exists), "the server's socket did not appear"
+    yield SimpleNamespace(proc=proc, path=path, folder=folder)
+    if proc.poll() is None:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+def _job(tmp_path, server, *args, extra=None, **kw):
+    script = tmp_path / "job.py"
+    script.write_text(JOB)
+    work = tmp_path / "work"
+    work.mkdir(exist_ok=True)
+    env = {**os.environ, "PROBE": "probe-value", **(extra or {})}
+    if server is not None:
+        env[jobserver.SOCKET_ENV] = str(server.path)
+    return [sys.executable, str(script), *args], dict(cwd=work, env=env, **kw)
+
+
+def _run(tmp_path, server, *args, extra=None, input="", umask=0o022):
+    cmd, kw = _job(tmp_path, server, *args, extra=extra)
+    r = subprocess.run(cmd, capture_output=True, text=True, input=input, timeout=60,
+                       preexec_fn=lambda: os.umask(umask), **kw)
+    out = json.loads(r.stdout.splitlines()[0]) if r.stdout.strip() else None
+    return r, out
+
+
+def test_a_job_runs_in_a_fork_with_the_callers_state(tmp_path, server):
+    r, out = _run(tmp_path, server, "stdin", "x y", input="line from stdin", umask=0o027)
+    assert r.returncode == 0, r.stderr
+    assert out["forked"] is True
+    assert out["pid"] != os.getpid()
+    assert out["cwd"] == str(tmp_path / "work")
+    assert out["argv"] == [str(tmp_path / "job.py"), "stdin", "x y"]
+    assert out["probe"] == "probe-value"
+    assert out["umask"] == 0o027  # the caller's, not the server's
+    assert out["stdin"] == "line from stdin"
+    assert r.stderr == "to stderr\n"
+    assert server.proc.poll() is None  # the server goes on
+
+
+@pytest.mark.parametrize("mode, code, stderr", [
+    ("exit3", 3, "to stderr\n"),
+    ("raise", 1, "ValueError: boom"),
+    ("killed", -signal.SIGKILL, "to stderr\n"),
+])
+def test_the_callers_exit_status_is_the_forks(tmp_path, server, mode, code, stderr):
+    r, out = _run(tmp_path, server, mode)
+    assert out["forked"] is True
+    assert r.returncode == code, r.stderr
+    assert stderr in r.stderr
+    if mode == "raise":
+        assert "Traceback" in r.stderr  # as Python reports an exception at the top level
+
+
+def test_sigterm_to_the_caller_reaches_the_fork(tmp_path, server):
+    pidfile = tmp_path / "pid"
+    cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
+    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    assert _wait(pidfile.exists)
+    fork = int(pidfile.read_text())
+    assert fork != caller.pid
+    caller.send_signal(signal.SIGTERM)
+    assert caller.wait(timeout=20) == -signal.SIGTERM
+    assert _wait(lambda: not _alive(fork))
+
+
+def test_a_caller_that_dies_takes_its_fork_with_it(tmp_path, server):
+    pidfile = tmp_path / "pid"
+    cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
+    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    assert _wait(pidfile.exists)
+    fork = int(pidfile.read_text())
+    assert _alive(fork)
+    caller.kill()
+    caller.wait(timeout=20)
+    assert _wait(lambda: not _alive(fork)), "the fork outlived the process that waited for it"
+    assert server.proc.poll() is None
+
+
+def test_a_server_that_dies_fails_its_callers_with_one_line(tmp_path, server):
+    pidfile = tmp_path / "pid"
+    cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
+    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+    assert _wait(pidfile.exists)
+    fork = int(pidfile.read_text())
+    server.proc.kill()
+    server.proc.wait(timeout=20)
+    _, err = caller.communicate(timeout=30)
+    assert caller.returncode == 1
+    assert err.strip().splitlines()[-1].startswith("grainbreak: job server: lost the job's process"), err
+    assert "Traceback" not in err
+    assert _wait(lambda: not _alive(fork)), "the fork outlived its server"
+
+
+def test_a_stopped_server_removes_its_socket_and_kills_nothing_else(tmp_path, server):
+    r, out = _run(tmp_path, server, "plain")
+    assert r.returncode == 0 and out["forked"] is True
+    server.proc.terminate()
+    assert server.proc.wait(timeout=20) == 0
+    assert not server.path.exists() and not server.folder.exists()
+
+
+@pytest.mark.parametrize("extra", [
+    {},  # no server
+    {jobserver.SWITCH_ENV: "0"},
+    {"PROBE_THREADS": "2"},  # a job of two threads
+    {"SLURM_JOB_ID": "12345"},  # a job inside a SLURM allocation
+], ids=["no-server", "switched-off", "two-threads", "slurm-job"])
+def test_otherwise_the_job_runs_in_its_own_process(tmp_path, server, extra):
+    srv = None if not extra else server
+    cmd, kw = _job(tmp_path, srv, "plain", extra=extra)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+    out, err = proc.communicate(timeout=60)
+    info = json.loads(out.splitlines()[0])
+    assert proc.returncode == 0, err
+    assert info["forked"] is False and info["pid"] == proc.pid
+
+
+def test_a_server_that_is_not_ready_is_not_waited_for(tmp_path):
+    """Before the preload is done there is no socket at the path (it is renamed into place after)."""
+    r, out = _run(tmp_path, SimpleNamespace(path=tmp_path / "absent" / "socket"), "plain")
+    assert r.returncode == 0 and out["forked"] is False
+
+
+class _Dag:
+    def __init__(self, n):
+        self.n = n
+
+    def needrun_jobs(self):
+        return iter(range(self.n))
+
+
+@pytest.mark.parametrize("local, n, switch, started", [
+    (True, jobserver.MIN_JOBS, None, True),
+    (True, jobserver.MIN_JOBS - 1, None, False),
+    (False, 30, None, False),  # a cluster executor
+    (True, 30, "0", False),
+])
+def test_the_workflow_starts_a_server_only_for_a_local_run_of_several_jobs(monkeypatch, local, n, switch, started):
+    monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
+    monkeypatch.delenv("SLURM_JOB_ID", raising=False)
+    if switch is None:
+        monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
+    else:
+        monkeypatch.setenv(jobserver.SWITCH_ENV, switch)
+    handle = forkserver.start_server(SimpleNamespace(local_exec=local, dag=_Dag(n)), str(SRC))
+    if not started:
+        assert handle is None and jobserver.SOCKET_ENV not in os.environ
+        return
+    try:
+        assert os.environ[jobserver.SOCKET_ENV] == handle.path
+        assert _wait(lambda: os.path.exists(handle.path), timeout=120), "the server never became ready"
+    finally:
+        handle.stop()
+    assert handle.proc.returncode == 0
+    assert jobserver.SOCKET_ENV not in os.environ
+    assert not os.path.exists(os.path.dirname(handle.path))
+
+
+def _before_start(script: Path) -> list[str]:
+    """The modules a rule script imports before it calls start(snakemake)."""
+    names = []
+    for node in ast.parse(script.read_text()).body:
+        if "start(snakemake)" in ast.unparse(node):
+            return names
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            names.append(node.module)
+    raise AssertionError(f"{script.name} never calls start(snakemake)")
+
+
+def test_every_rule_script_is_handed_over_before_its_imports():
+    """What a script imports before start() is imported by the waiting process as well as by the fork."""
+    import re
+
+    scripts = sorted({REPO / "workflow" / "scripts" / m for smk in (REPO / "workflow" / "rules").glob("*.smk")
+                      for m in re.findall(r'"\.\./scripts/(\w+\.py)"', smk.read_text())})
+    assert len(scripts) >= 20
+    for script in scripts:
+        assert set(_before_start(script)) <= {"sys", "time", "grainbreak.core.jobs"}, script.name
+
+
+@pytest.mark.slow
+def test_in_the_clean_build_most_jobs_ran_in_forks(clean_build):
+    work, _ = clean_build
+    records = [json.loads(p.read_text()) for p in (work / ".trace").glob("*.json")]
+    forked = sorted(r["job"] for r in records if r["forked"])
+    servers = [json.loads(p.read_text()) for p in (work / ".trace" / jobserver.JOB_SERVER_DIR).glob("*.json")]
+    assert len(servers) == 1 and servers[0]["job"] == jobserver.JOB_SERVER_RECORD
+    assert servers[0]["forks"] == len(forked)
+    assert len(forked) >= len(records) // 2, (forked, len(records))
+    # the jobs that start with the run come before the server is ready, and run by themselves
+    assert "derive" not in forked
