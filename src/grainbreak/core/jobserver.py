@@ -2,9 +2,9 @@
 copy of itself for each job, so that the jobs do not each import numpy, sympy and matplotlib again.
 
 Every job of the workflow is its own Python process (Snakemake's `script:`), and most of them begin
-by importing the same libraries: numpy, matplotlib, sympy, scipy.optimize.  On this 2-core machine
-that was about a third of the CPU time of a cold build (a py-spy profile of every process: README,
-"Build speed").  A fork of a process that has already imported them starts with them in memory.
+by importing the same libraries: numpy, and matplotlib or sympy.  In a py-spy profile of every process
+of a cold build on this 2-core machine, 36 of the 117 sampled seconds were imports.  A fork of a
+process that has already imported them starts with them in memory.
 
 How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.forkserver):
   * `onstart` (Snakemake calls it only when jobs are to run: not for a no-op or a dry run, not with
@@ -62,11 +62,13 @@ SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
 #: set to 0 to run every job in its own fresh process
 SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
 #: what the server imports before it listens: the libraries most jobs import
-PRELOAD = ("numpy", "yaml", "sympy", "scipy.optimize", "matplotlib", "matplotlib.pyplot",
-           "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
-           "snakemake.iocontainers", "snakemake.logging")
-#: the fewest jobs of a run for which a server is started (it costs its imports once)
-MIN_JOBS = 4
+PRELOAD = ("numpy", "yaml", "sympy", "matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",
+           "matplotlib.backends.backend_pdf", "snakemake.iocontainers", "snakemake.logging")
+#: the fewest jobs of a run (Snakemake's count, its target rule `all` included) for which a server is
+#: started: its imports cost about 1.5-2.5 s of CPU once, and the first jobs of a run start before it is
+#: ready.  Measured on this 2-core machine (alternating runs with and without it, README "Build speed"):
+#: 4, 6 and 7 jobs ran 0-2.3 s slower with it, 10 about as fast, 25 and 29 2-6 s faster.
+MIN_JOBS = 10
 #: the name of the server's record, and the folder of a GRAINBREAK_TRACE directory it is written to
 #: (one file per server, named by its pid; the jobs' records are the directory's own *.json)
 JOB_SERVER_RECORD = "(job server)"
