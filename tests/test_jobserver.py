@@ -32,7 +32,8 @@ jobserver.delegate(int(os.environ.get("PROBE_THREADS", "1")))
 mode = sys.argv[1]
 umask = os.umask(0); os.umask(umask)
 print(json.dumps({{"forked": jobserver.forked(), "pid": os.getpid(), "cwd": os.getcwd(), "argv": sys.argv,
-                  "probe": os.environ.get("PROBE"), "umask": umask,
+                  "probe": os.environ.get("PROBE"), "umask": umask, "caller": jobserver.caller(),
+                  "own_start": jobserver.process_started(),
                   "stdin": sys.stdin.read() if mode == "stdin" else None}}))
 sys.stdout.flush()
 sys.stderr.write("to stderr\\n")
@@ -117,6 +118,8 @@ def test_a_job_runs_in_a_fork_with_the_callers_state(tmp_path, server):
     assert out["stdin"] == "line from stdin"
     assert r.stderr == "to stderr\n"
     assert server.proc.poll() is None  # the server goes on
+    # the job's record (grainbreak.core.jobs) spans the waiting process too: its start and its CPU time
+    assert out["caller"]["started"] <= out["own_start"] and out["caller"]["cpu_s"] > 0
 
 
 @pytest.mark.parametrize("mode, code, stderr", [
@@ -195,6 +198,7 @@ def test_otherwise_the_job_runs_in_its_own_process(tmp_path, server, extra):
     info = json.loads(out.splitlines()[0])
     assert proc.returncode == 0, err
     assert info["forked"] is False and info["pid"] == proc.pid
+    assert info["caller"] == {"started": None, "cpu_s": 0.0}
 
 
 def test_a_server_that_is_not_ready_is_not_waited_for(tmp_path):

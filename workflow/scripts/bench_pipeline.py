@@ -9,7 +9,8 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     each job ran, the core-seconds with no job on them); the critical path of the DAG (the longest
     chain of job wall times: the build time with unlimited cores); the CPU time summed over the jobs,
     that of the job server (grainbreak.core.jobserver: the imports it did once for the jobs it forked,
-    which are listed; a forked job's CPU time is the fork's own, without them) and that of the whole
+    which are listed; a forked job's CPU time is the fork's and that of the process that handed it
+    over, without them) and that of the whole
     process tree (Snakemake and the server included).  Each rule's Snakemake benchmark: file
     (results/benchmarks/rules/) has its sampled figures too (of the waiting process alone, for a
     forked job);

@@ -46,7 +46,7 @@ def _exit_code(exc: SystemExit) -> int:
 
 def _run_job(request, fds, close):
     """In the fork: take over the job's descriptors and state, run its script, exit with its status."""
-    mark_forked()
+    mark_forked(request)
     signal.set_wakeup_fd(-1)
     for sig in (signal.SIGCHLD, signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, signal.SIG_DFL)

@@ -88,19 +88,6 @@ def one_line_errors(log):
     return hook
 
 
-def _process_started():
-    """Wall clock (s since the epoch) at which this process started, to 10 ms (Linux: its start in clock
-    ticks since boot, against the boot-time clock; psutil's create_time is off by up to a second, since
-    the boot time it adds is whole seconds); None elsewhere."""
-    try:
-        with open("/proc/self/stat") as fh:
-            ticks = int(fh.read().rsplit(")", 1)[1].split()[19])
-        age = time.clock_gettime(time.CLOCK_BOOTTIME) - ticks / os.sysconf("SC_CLK_TCK")
-    except (OSError, ValueError, IndexError, AttributeError):
-        return None
-    return round(time.time() - age, 3)
-
-
 _IN_JOB = False  # set by start(): this process is a job of the workflow
 
 
@@ -137,9 +124,13 @@ def start(snakemake) -> dict:
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
                            "config_reads": sorted(reads), "forked": jobserver.forked(),
+                           # a forked job: from the start of the process that handed it over, and the CPU
+                           # time of both (the waiting one's until the hand-over)
                            # wall clock (s since the epoch): the process's start and the record's writing
-                           "started": _process_started(), "ended": round(time.time(), 3),
-                           "cpu_s": round(t.user + t.system + t.children_user + t.children_system, 3)},
+                           "started": jobserver.caller()["started"] or jobserver.process_started(),
+                           "ended": round(time.time(), 3),
+                           "cpu_s": round(t.user + t.system + t.children_user + t.children_system
+                                          + jobserver.caller()["cpu_s"], 3)},
                           fh, indent=1, sort_keys=True)
 
         atexit.register(dump)

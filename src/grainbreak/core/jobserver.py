@@ -32,12 +32,14 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     for one), a job inside a SLURM allocation.
 
 What changes and what does not: the jobs' outputs are the same bytes (the figures, the report and the
-derivation of a build with the server against one without: results/manifest.json,
-tests/test_jobserver.py).  A job's CPU time, as its trace (grainbreak.core.jobs) or its usage record
-reports it, is the fork's own -- the imports are paid once, by the server, whose CPU time the trace
-records as JOB_SERVER_RECORD (in JOB_SERVER_DIR).  Snakemake's `benchmark:` files sample the process tree of the waiting
-process, which the fork is not part of: their wall time is the job's, their CPU time and memory are
-the waiting process's only.
+derivation of a build with the server against one without: the second clean build of
+tests/test_reliability.py).  A forked job's trace (grainbreak.core.jobs) spans both of its processes:
+it starts when the waiting process started, and its CPU time is the fork's plus the waiting process's
+up to the hand-over (its interpreter's start, Snakemake's preamble); the imports are paid once, by the
+server, whose CPU time the trace records as JOB_SERVER_RECORD (in JOB_SERVER_DIR).  A study job's usage
+record (getrusage of its process) is the fork's alone.  Snakemake's `benchmark:` files sample the
+process tree of the waiting process, which the fork is not part of: their wall time is the job's,
+their CPU time and memory are the waiting process's only.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); a job whose script imports something heavy before calling
 start() imports it twice (the workflow's scripts do not: tests/test_jobserver.py).  The fork shares
@@ -53,9 +55,10 @@ import signal
 import socket
 import struct
 import sys
+import time
 
 __all__ = ["SOCKET_ENV", "SWITCH_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR", "ONE_THREAD",
-           "HEADER", "delegate", "forked", "mark_forked", "line"]
+           "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
 SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
@@ -79,6 +82,26 @@ ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_
 
 HEADER = struct.Struct("!I")
 _FORKED = False  # this process is a fork of the server, running a job
+_CALLER = {"started": None, "cpu_s": 0.0}
+
+
+def process_started():
+    """Wall clock (s since the epoch) at which this process started, to 10 ms (Linux: its start in clock
+    ticks since boot, against the boot-time clock; psutil's create_time is off by up to a second, since
+    the boot time it adds is whole seconds); None elsewhere."""
+    try:
+        with open("/proc/self/stat") as fh:
+            ticks = int(fh.read().rsplit(")", 1)[1].split()[19])
+        age = time.clock_gettime(time.CLOCK_BOOTTIME) - ticks / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError, AttributeError):
+        return None
+    return round(time.time() - age, 3)
+
+
+def caller() -> dict:
+    """In a fork: the start (s since the epoch) and CPU time (s) of the process that handed the job over,
+    up to the hand-over; elsewhere started None and 0 s."""
+    return dict(_CALLER)
 
 
 def forked() -> bool:
@@ -86,10 +109,11 @@ def forked() -> bool:
     return _FORKED
 
 
-def mark_forked() -> None:
+def mark_forked(request: dict) -> None:
     """Called in a fork of the server (grainbreak.core.forkserver) before it runs the job's script."""
     global _FORKED
     _FORKED = True
+    _CALLER.update(started=request.get("started"), cpu_s=float(request.get("cpu_s", 0.0)))
 
 
 def line(msg):
@@ -128,8 +152,10 @@ def delegate(threads=1) -> None:
         sock.connect(path)
         umask = os.umask(0)
         os.umask(umask)
+        t = os.times()
         request = json.dumps({"script": script, "argv": sys.argv, "cwd": os.getcwd(), "path": sys.path,
-                              "env": dict(os.environ), "umask": umask}).encode()
+                              "env": dict(os.environ), "umask": umask, "started": process_started(),
+                              "cpu_s": t.user + t.system}).encode()
         socket.send_fds(sock, [HEADER.pack(len(request))], [0, 1, 2])
         sock.sendall(request)
         started = _readline(sock)
