@@ -136,25 +136,26 @@ def test_the_callers_exit_status_is_the_forks(tmp_path, server, mode, code, stde
         assert "Traceback" in r.stderr  # as Python reports an exception at the top level
 
 
-def test_sigterm_to_the_caller_reaches_the_fork(tmp_path, server):
+def _sleeping_job(tmp_path, server):
+    """A handed-over job that sleeps: (the waiting process, the fork's pid)."""
     pidfile = tmp_path / "pid"
     cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
-    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
     assert _wait(pidfile.exists)
     fork = int(pidfile.read_text())
-    assert fork != caller.pid
+    assert fork != caller.pid and _alive(fork)
+    return caller, fork
+
+
+def test_sigterm_to_the_caller_reaches_the_fork(tmp_path, server):
+    caller, fork = _sleeping_job(tmp_path, server)
     caller.send_signal(signal.SIGTERM)
     assert caller.wait(timeout=20) == -signal.SIGTERM
     assert _wait(lambda: not _alive(fork))
 
 
 def test_a_caller_that_dies_takes_its_fork_with_it(tmp_path, server):
-    pidfile = tmp_path / "pid"
-    cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
-    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
-    assert _wait(pidfile.exists)
-    fork = int(pidfile.read_text())
-    assert _alive(fork)
+    caller, fork = _sleeping_job(tmp_path, server)
     caller.kill()
     caller.wait(timeout=20)
     assert _wait(lambda: not _alive(fork)), "the fork outlived the process that waited for it"
@@ -162,11 +163,7 @@ def test_a_caller_that_dies_takes_its_fork_with_it(tmp_path, server):
 
 
 def test_a_server_that_dies_fails_its_callers_with_one_line(tmp_path, server):
-    pidfile = tmp_path / "pid"
-    cmd, kw = _job(tmp_path, server, "sleep", str(pidfile))
-    caller = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
-    assert _wait(pidfile.exists)
-    fork = int(pidfile.read_text())
+    caller, fork = _sleeping_job(tmp_path, server)
     server.proc.kill()
     server.proc.wait(timeout=20)
     _, err = caller.communicate(timeout=30)
