@@ -43,7 +43,8 @@ their CPU time and memory are the waiting process's only.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); a job whose script imports something heavy before calling
 start() imports it twice (the workflow's scripts do not: tests/test_jobserver.py).  The fork shares
-the server's hash seed and its random module's state (a job that needs randomness seeds it itself).
+the server's hash seed and numpy's legacy global generator (`random` is reseeded in each fork); the
+workflow's jobs draw only from generators they seed themselves (numpy's default_rng).
 """
 
 from __future__ import annotations
