@@ -274,3 +274,21 @@ def test_in_the_clean_build_most_jobs_ran_in_forks(clean_build):
     assert len(forked) >= len(records) // 2, (forked, len(records))
     # the jobs that start with the run come before the server is ready, and run by themselves
     assert "derive" not in forked
+
+
+def test_a_socket_that_cannot_be_made_is_one_line_and_no_server(tmp_path, monkeypatch, capfd):
+    """No traceback when the server cannot listen (a folder that is gone) or the temporary directory's
+    path is too long for a socket's address: the jobs then run in their own processes."""
+    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
+            f"Server({str(tmp_path / 'gone' / 'socket')!r}, os.getppid()).run(preload=())")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "Traceback" not in r.stderr
+    assert r.stderr.strip().startswith("grainbreak: job server: cannot listen at "), r.stderr
+    deep = tmp_path / ("d" * 120)
+    deep.mkdir()
+    monkeypatch.setenv("TMPDIR", str(deep))
+    monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
+    monkeypatch.delenv("SLURM_JOB_ID", raising=False)
+    monkeypatch.setattr("tempfile.tempdir", None)  # read TMPDIR again
+    assert forkserver.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30)), str(SRC)) is None
+    assert list(deep.iterdir()) == [] and jobserver.SOCKET_ENV not in os.environ

@@ -23,7 +23,10 @@ import time
 from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
                         SWITCH_ENV, line, mark_forked)
 
-__all__ = ["Server", "serve", "Handle", "start_server"]
+__all__ = ["Server", "serve", "Handle", "start_server", "MAX_SOCKET_PATH"]
+
+#: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
+MAX_SOCKET_PATH = 108
 
 
 def _pdeathsig():
@@ -120,9 +123,14 @@ class Server:
         gc.freeze()
         ready = self.path + ".new"
         listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-        listener.bind(ready)
-        listener.listen(64)
-        os.rename(ready, self.path)  # the socket appears only now: a job before this runs by itself
+        try:
+            listener.bind(ready)
+            listener.listen(64)
+            os.rename(ready, self.path)  # the socket appears only now: a job before this runs by itself
+        except OSError as exc:  # no socket: every job runs by itself
+            line(f"cannot listen at {self.path}: {exc.strerror or exc}; the jobs run in their own processes")
+            listener.close()
+            return
         wake_r, wake_w = os.pipe()
         os.set_blocking(wake_w, False)
         os.set_blocking(wake_r, False)
@@ -263,7 +271,14 @@ def start_server(workflow, src) -> Handle | None:
         return None
     import subprocess
 
-    path = os.path.join(tempfile.mkdtemp(prefix="grainbreak-jobs-"), "socket")
+    try:
+        path = os.path.join(tempfile.mkdtemp(prefix="grainbreak-jobs-"), "socket")
+    except OSError as exc:
+        line(f"no temporary folder for its socket ({exc.strerror or exc}); the jobs run in their own processes")
+        return None
+    if len(os.fsencode(path)) + len(".new") >= MAX_SOCKET_PATH:  # too long for a Unix socket's address
+        os.rmdir(os.path.dirname(path))
+        return None
     code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
             f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()})")
     proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL)
