@@ -292,3 +292,17 @@ def test_a_socket_that_cannot_be_made_is_one_line_and_no_server(tmp_path, monkey
     monkeypatch.setattr("tempfile.tempdir", None)  # read TMPDIR again
     assert forkserver.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30)), str(SRC)) is None
     assert list(deep.iterdir()) == [] and jobserver.SOCKET_ENV not in os.environ
+
+
+def test_two_replies_that_arrive_together_are_read_as_two():
+    """A job that ends at once: "started" and "exit" can reach the waiting process in one read."""
+    import socket
+
+    a, b = socket.socketpair()
+    a.sendall(b"started 123\nexit 0\n")
+    a.close()
+    reader = b.makefile("rb")
+    assert jobserver._readline(reader) == "started 123"
+    assert jobserver._readline(reader) == "exit 0"
+    assert jobserver._readline(reader) is None  # the server closed the connection
+    b.close()

@@ -125,17 +125,11 @@ def line(msg):
 
 # ----------------------------------------------------------------------------------------- the job side
 
-def _readline(sock):
-    data = b""
-    while not data.endswith(b"\n"):
-        try:
-            chunk = sock.recv(64)
-        except InterruptedError:
-            continue
-        if not chunk:
-            return None
-        data += chunk
-    return data.decode().strip()
+def _readline(reader):
+    """The server's next line ("started PID", "exit STATUS"), None at the end of the connection.  The
+    reader buffers, so two lines that arrive together are two lines."""
+    data = reader.readline()
+    return data.decode().strip() if data.endswith(b"\n") else None
 
 
 def delegate(threads=1) -> None:
@@ -159,7 +153,8 @@ def delegate(threads=1) -> None:
                               "cpu_s": t.user + t.system}).encode()
         socket.send_fds(sock, [HEADER.pack(len(request))], [0, 1, 2])
         sock.sendall(request)
-        started = _readline(sock)
+        reader = sock.makefile("rb")
+        started = _readline(reader)
     except OSError:
         started = None
     if not started or not started.startswith("started "):
@@ -176,7 +171,7 @@ def delegate(threads=1) -> None:
     # Ctrl-C: the terminal sends SIGINT to the whole process group, the fork included
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        status = _readline(sock)
+        status = _readline(reader)
     except OSError:
         status = None
     if status is None or not status.startswith("exit "):
