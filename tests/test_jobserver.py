@@ -306,3 +306,31 @@ def test_two_replies_that_arrive_together_are_read_as_two():
     assert jobserver._readline(reader) == "exit 0"
     assert jobserver._readline(reader) is None  # the server closed the connection
     b.close()
+
+
+def test_the_socket_folders_of_killed_runs_are_removed_and_no_other(tmp_path, server):
+    """A folder whose socket refuses (its server was SIGKILLed) goes, and so does an empty one older than
+    STALE_S; a live server's, a new one still without its socket, and anything else stay."""
+    import socket as sk
+
+    def folder(name, with_socket):
+        d = tmp_path / f"{forkserver.PREFIX}{name}"
+        d.mkdir()
+        if with_socket:  # a socket bound, then its listener gone: what SIGKILL leaves
+            s = sk.socket(sk.AF_UNIX, sk.SOCK_STREAM)
+            s.bind(str(d / "socket"))
+            s.close()
+        return d
+
+    dead, starting, old = folder("dead", True), folder("starting", False), folder("killed-importing", False)
+    os.utime(old, (time.time() - forkserver.STALE_S - 60,) * 2)
+    live = tmp_path / f"{forkserver.PREFIX}live"
+    live.mkdir()
+    (live / "socket").symlink_to(server.path)  # answers: a live server
+    other = tmp_path / "unrelated"
+    other.mkdir()
+    assert sorted(forkserver.remove_dead_sockets(str(tmp_path))) == sorted([str(dead), str(old)])
+    assert not dead.exists() and not old.exists()
+    assert starting.exists() and live.exists() and other.exists()
+    r, out = _run(tmp_path, server, "plain")  # the live server still serves
+    assert r.returncode == 0 and out["forked"] is True

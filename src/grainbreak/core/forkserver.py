@@ -23,7 +23,7 @@ import time
 from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
                         SWITCH_ENV, line, mark_forked)
 
-__all__ = ["Server", "serve", "Handle", "start_server", "MAX_SOCKET_PATH"]
+__all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -256,6 +256,45 @@ class Handle:
             self.proc.wait()
 
 
+PREFIX = "grainbreak-jobs-"
+#: how old an empty socket folder must be to count as left behind (s)
+STALE_S = 3600
+
+
+def remove_dead_sockets(folder=None) -> list[str]:
+    """Remove the socket folders that killed runs left in the temporary directory: those of this user
+    whose socket is there and refuses a connection (its server is gone: a live one listens before its
+    socket appears), and the empty ones older than STALE_S (a server killed while importing, which
+    takes seconds).  A newer folder without its socket (a server still importing) is left alone."""
+    import glob
+
+    removed = []
+    for empty in glob.glob(os.path.join(folder or tempfile.gettempdir(), PREFIX + "*")):
+        with contextlib.suppress(OSError):
+            st = os.stat(empty)
+            if st.st_uid == os.getuid() and time.time() - st.st_mtime > STALE_S and not os.listdir(empty):
+                os.rmdir(empty)
+                removed.append(empty)
+    for path in glob.glob(os.path.join(folder or tempfile.gettempdir(), PREFIX + "*", "socket")):
+        try:
+            if os.stat(path).st_uid != os.getuid():
+                continue
+            probe = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            try:
+                probe.connect(path)
+                continue  # a live server
+            except ConnectionRefusedError:
+                pass
+            finally:
+                probe.close()
+            os.unlink(path)
+            os.rmdir(os.path.dirname(path))
+            removed.append(os.path.dirname(path))
+        except OSError:
+            continue
+    return removed
+
+
 def start_server(workflow, src) -> Handle | None:
     """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used."""
     if os.environ.get(SWITCH_ENV) == "0" or not getattr(workflow, "local_exec", False):
@@ -271,8 +310,9 @@ def start_server(workflow, src) -> Handle | None:
         return None
     import subprocess
 
+    remove_dead_sockets()
     try:
-        path = os.path.join(tempfile.mkdtemp(prefix="grainbreak-jobs-"), "socket")
+        path = os.path.join(tempfile.mkdtemp(prefix=PREFIX), "socket")
     except OSError as exc:
         line(f"no temporary folder for its socket ({exc.strerror or exc}); the jobs run in their own processes")
         return None

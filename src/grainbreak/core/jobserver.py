@@ -23,8 +23,9 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     process's.  SIGTERM and SIGHUP sent to the waiting process are passed on to the fork (Ctrl-C's SIGINT
     reaches the fork itself: it is in Snakemake's process group, as the job would be); if the waiting
     process dies, the server kills the fork; if the server dies, the fork is killed (PR_SET_PDEATHSIG)
-    and the waiting process fails with one line.  A killed run can leave the socket's folder behind
-    (an empty `grainbreak-jobs-*` under the temporary directory).
+    and the waiting process fails with one line.  A run killed with SIGKILL can leave the socket's folder
+    behind (`grainbreak-jobs-*` under the temporary directory): the next server's start removes the
+    folders whose socket refuses a connection (grainbreak.core.forkserver.remove_dead_sockets).
   * Anything else runs the job in its own process, as before: no server (a cluster executor, a run of
     fewer than MIN_JOBS jobs, GRAINBREAK_JOB_SERVER=0, a job started before the server was ready --
     the socket appears only once PRELOAD is imported), a job with more than one thread (Snakemake sets
