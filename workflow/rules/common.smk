@@ -250,10 +250,16 @@ ROBUSTNESS_SAMPLE = tuple(
 # at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).  The jobs are
 # selected greedily: the default integer program (CBC) sometimes takes its full 10 s time limit when
 # the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).  A local run of at least
-# a few jobs forks them from a job server that has imported numpy, sympy and matplotlib once
+# MIN_JOBS jobs forks them from a job server that has imported numpy, sympy and matplotlib once
 # (grainbreak.core.jobserver; GRAINBREAK_JOB_SERVER=0 runs each job in a fresh process); it is stopped
-# when the run ends.
+# when the run ends, whether it succeeded or not.
 JOB_SERVER = []
+
+
+def stop_job_server():
+    for server in JOB_SERVER:
+        if server is not None:
+            server.stop()
 
 
 onstart:
@@ -266,12 +272,8 @@ onstart:
 
 
 onsuccess:
-    for server in JOB_SERVER:
-        if server is not None:
-            server.stop()
+    stop_job_server()
 
 
 onerror:
-    for server in JOB_SERVER:
-        if server is not None:
-            server.stop()
+    stop_job_server()

@@ -20,6 +20,7 @@ import sys
 import tempfile
 import time
 
+from .jobs import TRACE_ENV
 from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
                         SWITCH_ENV, line, mark_forked)
 
@@ -219,7 +220,7 @@ class Server:
             conn.close()
 
     def _record(self):
-        trace = os.environ.get("GRAINBREAK_TRACE")
+        trace = os.environ.get(TRACE_ENV)
         if not trace:
             return
         t = os.times()
@@ -268,14 +269,15 @@ def remove_dead_sockets(folder=None) -> list[str]:
     takes seconds).  A newer folder without its socket (a server still importing) is left alone."""
     import glob
 
+    base = folder or tempfile.gettempdir()
     removed = []
-    for empty in glob.glob(os.path.join(folder or tempfile.gettempdir(), PREFIX + "*")):
+    for empty in glob.glob(os.path.join(base, PREFIX + "*")):
         with contextlib.suppress(OSError):
             st = os.stat(empty)
             if st.st_uid == os.getuid() and time.time() - st.st_mtime > STALE_S and not os.listdir(empty):
                 os.rmdir(empty)
                 removed.append(empty)
-    for path in glob.glob(os.path.join(folder or tempfile.gettempdir(), PREFIX + "*", "socket")):
+    for path in glob.glob(os.path.join(base, PREFIX + "*", "socket")):
         try:
             if os.stat(path).st_uid != os.getuid():
                 continue

@@ -124,9 +124,9 @@ def start(snakemake) -> dict:
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
                            "config_reads": sorted(reads), "forked": jobserver.forked(),
-                           # a forked job: from the start of the process that handed it over, and the CPU
-                           # time of both (the waiting one's until the hand-over)
-                           # wall clock (s since the epoch): the process's start and the record's writing
+                           # wall clock (s since the epoch): the process's start and the record's writing;
+                           # a forked job starts with the process that handed it over, and its CPU time is
+                           # both processes' (the waiting one's until the hand-over)
                            "started": jobserver.caller()["started"] or jobserver.process_started(),
                            "ended": round(time.time(), 3),
                            "cpu_s": round(t.user + t.system + t.children_user + t.children_system
