@@ -56,3 +56,27 @@ def test_the_kernel_runs_without_its_debugger_and_shows_the_same():
     for a, b in zip(ours.cells[1:], standard.cells[1:]):
         assert a.outputs == b.outputs and a.outputs
     assert ours.metadata == standard.metadata
+
+
+def test_settle_gives_one_stream_output_however_the_kernel_flushed():
+    """ipykernel sends what a cell prints in pieces: a flush inside one `print` makes two stream
+    outputs (in CI, on a loaded host, a timer flush did this to a notebook cell and the .ipynb differed
+    between two clean builds).  settle (grainbreak.outputs.kernel) merges consecutive outputs of one stream
+    (and numbers the executions 1..n), so the notebook's bytes do not depend on when the flush came.  (The
+    order of stdout against stderr is as racy and cannot be settled afterwards: the notebook's cells write
+    to stdout only: test_pipeline.test_cold_build.)"""
+    from grainbreak.outputs.kernel import NoDebuggerKernelManager, settle
+
+    cells = ["from IPython.display import Markdown, display\n"
+             "print('error targets met:', end='', flush=True)\nprint(' {1: True}')\n"
+             "display(Markdown('a table'))\nprint('more')",
+             "print('one piece')"]
+    nb = _execute(cells, NoDebuggerKernelManager)
+    raw = [(o["output_type"], o.get("text")) for o in nb.cells[0].outputs]
+    assert raw[:2] == [("stream", "error targets met:"), ("stream", " {1: True}\n")]  # the race, forced
+    settle(nb)
+    assert [(o["output_type"], o.get("text")) for o in nb.cells[0].outputs] == [
+        ("stream", "error targets met: {1: True}\n"), ("display_data", None), ("stream", "more\n")]
+    assert [(o["name"], o["text"]) for o in nb.cells[1].outputs] == [("stdout", "one piece\n")]
+    assert [c.execution_count for c in nb.cells] == [1, 2]
+    assert all("execution" not in c.metadata for c in nb.cells)

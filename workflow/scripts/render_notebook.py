@@ -16,7 +16,7 @@ import nbformat
 from nbclient import NotebookClient
 
 from grainbreak.outputs import offline
-from grainbreak.outputs.kernel import NoDebuggerKernelManager
+from grainbreak.outputs.kernel import NoDebuggerKernelManager, settle
 
 root = os.path.abspath(snakemake.scriptdir + "/../..")
 # the results folder is the one the artefacts live in (results/errata/errata.json -> results)
@@ -34,15 +34,7 @@ client = NotebookClient(nb, kernel_name="python3", timeout=120, resources={"meta
                         kernel_manager_class=NoDebuggerKernelManager)
 client.execute()
 
-# Deterministic output: no execution timestamps, no kernel versions, execution counts 1..n.
-for i, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
-    cell.metadata.pop("execution", None)
-    cell.execution_count = i + 1
-    for out in cell.get("outputs", []):
-        if "execution_count" in out:
-            out["execution_count"] = i + 1
-nb.metadata.pop("widgets", None)
-nb.metadata.get("language_info", {}).pop("version", None)
+settle(nb)  # the same bytes however fast it ran (grainbreak.outputs.kernel)
 
 with open(snakemake.output.ipynb, "w") as fh:
     nbformat.write(nb, fh)
