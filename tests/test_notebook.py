@@ -43,14 +43,15 @@ def test_the_kernel_runs_without_its_debugger_and_shows_the_same():
     """rule notebook starts IPython's kernel without debugpy (grainbreak.outputs.kernel): debugpy is not
     loaded, ipykernel knows it has no debugger, and what the cells show and the notebook's metadata are
     those of the standard kernel."""
-    from grainbreak.outputs.kernel import NoDebuggerKernelManager
+    from grainbreak.outputs.kernel import NoDebuggerKernelManager, settle
 
     cells = ["import sys, ipykernel.debugger\n"
              "print(sys.modules.get('debugpy') is not None, ipykernel.debugger._is_debugpy_available)",
              "from IPython.display import Markdown\nMarkdown('**(35)** $K_1^e$')",
              "import os\nsorted(p for p in sys.path if p in ('', os.getcwd()))",
              "{'a': 1.5, 'b': [1, 2]}"]
-    ours, standard = _execute(cells, NoDebuggerKernelManager), _execute(cells)
+    # settled: a flush timer may split a print into two outputs under load (the next test)
+    ours, standard = settle(_execute(cells, NoDebuggerKernelManager)), settle(_execute(cells))
     assert ours.cells[0].outputs[0]["text"] == "False False\n"
     assert standard.cells[0].outputs[0]["text"] == "True True\n"
     for a, b in zip(ours.cells[1:], standard.cells[1:]):
