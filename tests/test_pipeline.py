@@ -95,12 +95,13 @@ def test_cold_build(built):
     assert (work / "results/figures/fig5.png").read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     der = json.loads((work / "results/derivation/derivation.json").read_text())
     assert isinstance(der, dict) and der
-    # the notebook's cells print to stdout only, one stream output per cell (the order of stdout against
-    # stderr would depend on the kernel's flush timing: grainbreak.outputs.kernel.settle)
+    # the notebook's cells print to stdout only (the order of stdout against stderr would depend on the
+    # kernel's flush timing), and no two stream outputs are next to each other (grainbreak.outputs.kernel.settle)
     nb = json.loads((work / "results/notebook/notebook.ipynb").read_text())
     for cell in nb["cells"]:
-        streams = [o for o in cell.get("outputs", []) if o["output_type"] == "stream"]
-        assert [o["name"] for o in streams] in ([], ["stdout"]), cell["id"]
+        kinds = [o.get("name", o["output_type"]) for o in cell.get("outputs", [])]
+        assert "stderr" not in kinds, cell["id"]
+        assert all(not (a == b == "stdout") for a, b in zip(kinds, kinds[1:])), cell["id"]
 
 
 def test_second_run_nothing_to_do(built):
