@@ -220,7 +220,7 @@ class _Dag:
 ])
 def test_the_workflow_starts_a_server_only_for_a_local_run_of_several_jobs(monkeypatch, local, n, switch, started):
     monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
-    monkeypatch.delenv("SLURM_JOB_ID", raising=False)
+    monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     if switch is None:
         monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
     else:
@@ -288,10 +288,13 @@ def test_a_socket_that_cannot_be_made_is_one_line_and_no_server(tmp_path, monkey
     deep.mkdir()
     monkeypatch.setenv("TMPDIR", str(deep))
     monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
-    monkeypatch.delenv("SLURM_JOB_ID", raising=False)
+    monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     monkeypatch.setattr("tempfile.tempdir", None)  # read TMPDIR again
+    capfd.readouterr()
     assert forkserver.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30)), str(SRC)) is None
     assert list(deep.iterdir()) == [] and jobserver.SOCKET_ENV not in os.environ
+    err = capfd.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("grainbreak: job server: the temporary folder's path is too long"), err
 
 
 def test_two_replies_that_arrive_together_are_read_as_two():

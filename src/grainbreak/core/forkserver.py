@@ -21,7 +21,7 @@ import tempfile
 import time
 
 from .jobs import TRACE_ENV
-from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
+from .jobserver import (ALLOCATION_ENV, HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
                         SWITCH_ENV, line, mark_forked)
 
 __all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
@@ -301,7 +301,7 @@ def start_server(workflow, src) -> Handle | None:
     """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used."""
     if os.environ.get(SWITCH_ENV) == "0" or not getattr(workflow, "local_exec", False):
         return None
-    if os.environ.get("SLURM_JOB_ID") or not hasattr(socket, "send_fds") or not hasattr(os, "fork"):
+    if os.environ.get(ALLOCATION_ENV) or not hasattr(socket, "send_fds") or not hasattr(os, "fork"):
         return None
     dag = getattr(workflow, "dag", None)
     try:
@@ -320,6 +320,7 @@ def start_server(workflow, src) -> Handle | None:
         return None
     if len(os.fsencode(path)) + len(".new") >= MAX_SOCKET_PATH:  # too long for a Unix socket's address
         os.rmdir(os.path.dirname(path))
+        line(f"the temporary folder's path is too long for a socket ({path}); the jobs run in their own processes")
         return None
     code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
             f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()})")

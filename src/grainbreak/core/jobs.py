@@ -120,17 +120,17 @@ def start(snakemake) -> dict:
         def dump():
             mods = sorted(m for m in sys.modules if m == "grainbreak" or m.startswith("grainbreak."))
             os.makedirs(trace, exist_ok=True)
-            t = os.times()
+            t, handed_over = os.times(), jobserver.caller()
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
                            "config_reads": sorted(reads), "forked": jobserver.forked(),
                            # wall clock (s since the epoch): the process's start and the record's writing;
                            # a forked job starts with the process that handed it over, and its CPU time is
                            # both processes' (the waiting one's until the hand-over)
-                           "started": jobserver.caller()["started"] or jobserver.process_started(),
+                           "started": handed_over["started"] or jobserver.process_started(),
                            "ended": round(time.time(), 3),
                            "cpu_s": round(t.user + t.system + t.children_user + t.children_system
-                                          + jobserver.caller()["cpu_s"], 3)},
+                                          + handed_over["cpu_s"], 3)},
                           fh, indent=1, sort_keys=True)
 
         atexit.register(dump)

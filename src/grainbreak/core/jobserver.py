@@ -59,13 +59,15 @@ import struct
 import sys
 import time
 
-__all__ = ["SOCKET_ENV", "SWITCH_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR", "ONE_THREAD",
+__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR", "ONE_THREAD",
            "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
 SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
 #: set to 0 to run every job in its own fresh process
 SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
+#: set inside a SLURM allocation, where every job runs in its own process (and no server is started)
+ALLOCATION_ENV = "SLURM_JOB_ID"
 #: what the server imports before it listens: the libraries most jobs import
 PRELOAD = ("numpy", "yaml", "sympy", "matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",
            "matplotlib.backends.backend_pdf", "snakemake.iocontainers", "snakemake.logging")
@@ -138,7 +140,7 @@ def delegate(threads=1) -> None:
     the job run here) when there is no server to take it (module docstring)."""
     path = os.environ.get(SOCKET_ENV)
     if (not path or _FORKED or os.environ.get(SWITCH_ENV) == "0" or threads != 1
-            or os.environ.get("SLURM_JOB_ID")):
+            or os.environ.get(ALLOCATION_ENV)):
         return
     script = os.path.abspath(sys.argv[0]) if sys.argv and sys.argv[0] else ""
     if not os.path.isfile(script):
