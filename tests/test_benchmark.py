@@ -78,7 +78,10 @@ def test_the_pipeline_benchmark_accounts_for_every_core_second_of_the_machine():
     after, wall, c1 = bench.cpu_accounts(), time.time() - t0, os.times()
     own = c1.children_user - c0.children_user + c1.children_system - c0.children_system
     h = bench.host_during(before, after, own)
-    assert own >= 0.6 and h["busy_core_s"] >= own - 0.05
+    # os.times() counts a child's CPU in clock ticks (its sum came out as 0.5999999999999979 once in CI
+    # for a child that burned 0.6 s): one tick is the resolution of `own`
+    tick = 1 / os.sysconf("SC_CLK_TCK")
+    assert own >= 0.6 - tick and h["busy_core_s"] >= own - 0.05
     assert all(v >= 0 for v in h.values())
     total = h["busy_core_s"] + h["idle_core_s"] + h["iowait_core_s"] + h["steal_core_s"]
     assert abs(total - wall * cores) <= 0.1 * wall * cores + 0.05 * cores, (total, wall, cores)
