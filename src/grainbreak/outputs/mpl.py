@@ -46,9 +46,29 @@ def _reproducible(fig):
             "png": {"metadata": {"Software": "grainbreak"}}}
 
 
+def _without_placeholder_layout(fig):
+    """Leave the figure without a layout engine when the one it has does nothing.
+
+    ``Figure.tight_layout`` lays the figure out once and then leaves a ``PlaceHolderLayoutEngine``
+    behind, whose ``execute`` does nothing; but ``savefig`` sees *a* layout engine and so draws the
+    whole figure once more, with drawing disabled, before it draws it for the file (matplotlib's
+    ``print_figure``: "we need to trigger a draw before printing to make sure CL works"). With no
+    engine at all that extra draw, a third of what ``savefig`` cost, is skipped; what is drawn
+    is the same (tests/test_mpl.py compares the bytes both ways). Only when matplotlib's rcParams
+    would not put another engine in its place (``figure.autolayout``, constrained layout).
+    """
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    rc = matplotlib.rcParams
+    if (isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine)
+            and not rc["figure.autolayout"] and not rc["figure.constrained_layout.use"]):
+        fig.set_layout_engine(None)
+
+
 def save(fig, pdf_path, png_path, dpi):
     """PDF and PNG of a figure, without dates or hash salts (byte-reproducible), then closed."""
     meta = _reproducible(fig)
+    _without_placeholder_layout(fig)
     fig.savefig(pdf_path, **meta["pdf"])
     fig.savefig(png_path, dpi=dpi, **meta["png"])
     plt.close(fig)
