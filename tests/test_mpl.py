@@ -49,3 +49,41 @@ def test_a_job_imports_matplotlib_without_property_lists_and_draws_the_same_byte
     for name in ("f.pdf", "f.png"):
         a, b = (tmp_path / "job" / name).read_bytes(), (tmp_path / "plain" / name).read_bytes()
         assert len(a) > 1000 and a == b, name
+
+
+def test_save_skips_the_draw_for_the_layout_engine_tight_layout_leaves_and_writes_the_same_bytes(tmp_path,
+                                                                                                 monkeypatch):
+    """tight_layout leaves a placeholder layout engine, for which savefig drew the whole figure once more
+    before drawing it into the file: save() takes it away first (one draw per file, not two), and the
+    PDF and PNG are the bytes drawn with it."""
+    from matplotlib.figure import Figure
+
+    from grainbreak.config import validate as config
+    from grainbreak.generated import loader
+    from grainbreak.outputs import mpl
+    from grainbreak.outputs.figdata import sec3_data
+    from grainbreak.outputs.figures import plot_sec3
+
+    data = sec3_data(config.load_config(REPO + "/config/config.yaml"), "fig7",
+                     loader.load_module(artefacts.derived_module().__file__),
+                     loader.load_module(artefacts.printed_module().__file__))
+    draws = []
+    real_draw = Figure.draw
+
+    def counted(self, renderer):
+        draws.append(type(renderer).__name__)
+        return real_draw(self, renderer)
+
+    monkeypatch.setattr(Figure, "draw", counted)
+    out = {}
+    for kind in ("now", "with_engine"):
+        if kind == "with_engine":
+            monkeypatch.setattr(mpl, "_without_placeholder_layout", lambda fig: None)
+        draws.clear()
+        (tmp_path / kind).mkdir()
+        plot_sec3(data, str(tmp_path / kind / "f.pdf"), str(tmp_path / kind / "f.png"))
+        out[kind] = len(draws)
+    assert out == {"now": 2, "with_engine": 4}
+    for name in ("f.pdf", "f.png"):
+        a, b = (tmp_path / "now" / name).read_bytes(), (tmp_path / "with_engine" / name).read_bytes()
+        assert len(a) > 1000 and a == b, name

@@ -193,6 +193,7 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
     check), a formula of (30) edited -> that item alone (the others come from the per-item cache, in
     .snakemake/grainbreak/, never in results/); checks.json is what a check of every item from nothing
     gives."""
+    from grainbreak.audit.impact_memo import EQUATION, STATIC
     from grainbreak.audit.incremental import LAST_RUN, audit
     from grainbreak.core.memo import Memo
 
@@ -204,7 +205,7 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
     try:
         for edited, checked in ((original.replace("note: '", "note: '(edited) ", 1), []),
                                 (original.replace("3*u - sqrt(3)*v", "3*u + sqrt(3)*v", 1), ["30/dpsi31_du"])):
-            impact_keys = memo.keys("impact")
+            static_keys, equation_keys = memo.keys(STATIC), memo.keys(EQUATION)
             path.write_text(edited)
             r = snakemake(work, "-j2")
             assert r.returncode == 0, r.output[-3000:]
@@ -214,14 +215,17 @@ def test_editing_one_equation_rechecks_only_its_changed_items(built):
             checks = json.loads((work / "results/errata/checks.json").read_text())
             fresh = audit(str(work / "paper"), str(work / "results/derivation/derivation.json"), None)
             assert checks["entries"] == fresh.entries
-            # the impact: from its memo after the note's edit (same key, same bytes), computed again after
-            # the formula's (the item is now an erratum, with an impact entry)
+            # the impact: from its memo after the note's edit (same keys, same bytes); after the formula's,
+            # (30)'s part computed again (the item is now an erratum, with an impact entry) and the rest,
+            # the part no erratum changes included, from the memo
             now = json.loads((work / "results/errata/impact.json").read_text())
+            assert memo.keys(STATIC) == static_keys and len(static_keys) == 1
             if not checked:
-                assert memo.keys("impact") == impact_keys and len(impact_keys) == 1
+                assert memo.keys(EQUATION) == equation_keys
                 assert (work / "results/errata/impact.json").read_text() == impact
             else:
-                assert memo.keys("impact") != impact_keys and len(memo.keys("impact")) == 1
+                assert len(set(memo.keys(EQUATION)) - set(equation_keys)) == 1
+                assert len(memo.keys(EQUATION)) == len(equation_keys)
                 assert "30/dpsi31_du" in now["impact"] and "30/dpsi31_du" not in json.loads(impact)["impact"]
         assert not (work / "results/.snakemake").exists()
     finally:

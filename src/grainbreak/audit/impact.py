@@ -4,15 +4,15 @@ of Delta_b, F_b, F_after, the drop and theta_b at the paper's parameter sets (th
 
 from __future__ import annotations
 
-import sympy as sp
-
 from ..model.parameters import figure_sets, resolve
 from ..solve.closedform import breakage, evaluate
-from ..symbolic.parsing import parse
-from ..symbolic.symbols import S
 from .mechanics_impact import MECHANICS_IMPACTS
 
-__all__ = ["QUANTITIES", "impacts", "validity_at_paper_sets"]
+__all__ = ["QUANTITIES", "impacts", "attach", "summary", "validity_at_paper_sets"]
+
+#: the equations whose corrections are evaluated as printed closed forms: each of their errata's impact
+#: reads the corrections of every item of the same equation (and sympy, to parse them)
+CORRECTED_CLOSED_FORMS = ("35", "41")
 
 QUANTITIES = ("Delta_b", "F_b", "F_after", "drop", "theta_b")
 
@@ -26,6 +26,8 @@ class _Mod:
 
 
 def _lambdified(expr):
+    import sympy as sp
+
     args = sorted(expr.free_symbols, key=str)
     return (sp.lambdify(args, expr, "math"), tuple(str(a) for a in args))
 
@@ -60,15 +62,45 @@ def _largest(pct):
 
 
 def impacts(entries, derived_mod, printed_mod, config, choices, printed_params, symbol_names):
-    """Attach `impact` to every erratum: per cent change of Delta_b, F_b, F_after, the drop and
-    theta_b at the paper's parameter sets (config figures).  printed_params: paper/parameters.yaml
-    (the printed values of a duplicated parameter); symbol_names: the names of paper/symbols.yaml."""
+    """Attach `impact` to every erratum (`attach`) and return the summary at the paper's sets
+    (`summary`)."""
+    attach(entries, derived_mod, printed_mod, config, choices, printed_params, symbol_names)
+    return summary(derived_mod, printed_mod, config, choices)
+
+
+def summary(derived_mod, printed_mod, config, choices):
+    """The printed closed form against the derived one at the paper's parameter sets (config figures),
+    and the validity of the closed form there: what no erratum changes."""
     base = _results(printed_mod, config, choices)
     derived = _results(derived_mod, config, choices)
+    return {"printed_vs_derived_percent": _pct(base, derived), "derived": derived, "printed": base,
+            "validity": validity_at_paper_sets(derived_mod, config, choices)}
+
+
+def attach(entries, derived_mod, printed_mod, config, choices, printed_params, symbol_names):
+    """Attach `impact` to every erratum: per cent change of Delta_b, F_b, F_after, the drop and
+    theta_b at the paper's parameter sets (config figures).  printed_params: paper/parameters.yaml
+    (the printed values of a duplicated parameter); symbol_names: the names of paper/symbols.yaml.
+    An erratum's impact reads its own fields, and those of the other items of its equation where the
+    equation is one of CORRECTED_CLOSED_FORMS; nothing else of the entries.  What an erratum does not
+    need is not computed: the printed closed form is evaluated, and sympy imported, only for a
+    correction of CORRECTED_CLOSED_FORMS."""
+    _base = []
+
+    def base():
+        if not _base:
+            _base.append(_results(printed_mod, config, choices))
+        return _base[0]
+
     corrected_funcs = {}
     for e in entries:
-        if e.status != "typo" or e.corrected is None or e.id not in ("35", "41"):
+        if e.status != "typo" or e.corrected is None or e.id not in CORRECTED_CLOSED_FORMS:
             continue
+        import sympy as sp
+
+        from ..symbolic.parsing import parse
+        from ..symbolic.symbols import S
+
         rhs = e.corrected.split("=", 1)[1]
         expr = parse(rhs, list(symbol_names), evaluate=True)
         if e.id == "35":
@@ -86,14 +118,14 @@ def impacts(entries, derived_mod, printed_mod, config, choices, printed_params, 
             imp = MECHANICS_IMPACTS[(e.id, e.item)](derived_mod, config, choices)
         elif e.id == "35" and e.item in corrected_funcs:
             new = _results(_Mod(printed_mod, {e.item: corrected_funcs[e.item]}), config, choices)
-            pct = _pct(new, base)
+            pct = _pct(new, base())
             imp = {"scope": "printed closed form with this correction alone, vs as printed",
                    "percent": pct, "largest_percent": _largest(pct),
                    "changes_figure": ["fig5", "fig6 (printed lines)", "fig7 (printed lines)"]}
         elif e.id == "41" and e.item == "theta_b":
             new = _results(_Mod(printed_mod, {k: v for k, v in corrected_funcs.items() if k.startswith("theta_rad")}),
                            config, choices)
-            pct = _pct(new, base)
+            pct = _pct(new, base())
             imp = {"scope": "printed closed form with the corrected theta_b, vs as printed; theta_b is not drawn "
                    "and F_after of (43) does not depend on it", "percent": pct, "largest_percent": _largest(pct),
                    "changes_figure": []}
@@ -139,9 +171,6 @@ def impacts(entries, derived_mod, printed_mod, config, choices, printed_params, 
         if imp is not None:
             e.impact = imp
             e.changes_figure = imp.get("changes_figure", [])
-    summary = {"printed_vs_derived_percent": _pct(base, derived), "derived": derived, "printed": base,
-               "validity": validity_at_paper_sets(derived_mod, config, choices)}
-    return summary
 
 
 def validity_at_paper_sets(derived_mod, config, choices):
