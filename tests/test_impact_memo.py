@@ -104,7 +104,8 @@ def test_each_equations_impact_reads_only_its_own_entries(clean_build, cfg):
 
 def test_impact_json_from_its_memo_parts_is_the_one_computed_from_nothing(clean_build, cfg, tmp_path):
     """impact.json assembled from memoized parts, after the memo held the parts of other entries (one
-    equation's erratum restated), equals impact.json computed with no memo, which is the file the build wrote, byte for byte."""
+    equation's erratum restated), equals impact.json computed with no memo, which is the file the
+    build wrote, byte for byte."""
     import types
 
     from grainbreak.audit.impact_memo import EQUATION, impact_json

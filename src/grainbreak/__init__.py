@@ -15,7 +15,7 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                (reproducible bytes, the one list of timing files)
     audit      check (driver), references, compare, correction, edits, context, indices, numeric
                (the equation check), dependencies (which printed equations a reference reads),
-               incremental (per-item cache), impact_memo (the impact's memo key), latex_view
+               incremental (per-item cache), impact_memo (the impact memoized in parts, one per equation), latex_view
                (printed and corrected LaTeX, the change marked); conventions, parameters, sec3,
                impact, claims, claims_file, release; mechanics, micropolar, mechanics_impact (the
                breakage step and Sec. 3 as mechanics); robustness, robustness_summary (every

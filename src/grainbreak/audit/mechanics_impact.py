@@ -14,7 +14,6 @@ from ..model.parameters import figure_sets, resolve
 from ..model.route import disc_balance, states, stored_energy
 from ..solve.closedform import breakage
 from ..solve.incremental import solve
-from .sec3 import sec3_effect
 
 __all__ = ["MECHANICS_IMPACTS", "equilibrium_numbers", "energy_numbers", "elastic_stage_numbers", "fabric_numbers",
            "couple_stress_note"]
@@ -108,6 +107,8 @@ def elastic_stage_numbers(derived_mod, config, choices):
 
 def fabric_numbers(derived_mod, config, choices):
     """(56) with disc 3's own four contacts instead of the isotropic Phi (the choice sec3.fabric)."""
+    from .sec3 import sec3_effect  # here: grainbreak.audit.sec3 imports sympy, which no other impact needs
+
     imp = sec3_effect(derived_mod, config, choices, "fabric")
     imp["summary"] = ("(56) with disc 3's own fabric instead of Phi = N/(2 pi): -sigma_d at breakage " +
                       ", ".join(f"{s} {v['sigma_peak']:+.1f} %" for s, v in next(iter(imp["percent"].values())).items())
