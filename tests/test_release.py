@@ -138,3 +138,39 @@ def test_cli_release_flag():
     r = subprocess.run([sys.executable, "-m", "grainbreak.cli", "breakage", "--solver", "incremental",
                         "--release-substeps", "0"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+
+
+def _same_curve(a, b):
+    import dataclasses
+
+    import numpy as np
+
+    for f in dataclasses.fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if isinstance(x, np.ndarray):
+            assert x.dtype == y.dtype and x.shape == y.shape and np.array_equal(x, y, equal_nan=True), f.name
+        else:
+            assert x == y, f.name
+
+
+@pytest.mark.parametrize("options", [
+    {"rotations": "free"},
+    {"rotations": "locked", "broken_tension": "none"},
+    {"rotations": "free", "broken_history": "breakage"},
+])
+def test_every_release_from_one_path_is_its_own_solve_value_for_value(issue_point, options):
+    """solve_releases computes the path up to breakage once; each release's curve is that of its own
+    solve() call, bit for bit (what model_entries' release entry relies on); with no breakage in the
+    push (dmax short of it) too."""
+    from grainbreak.model.choices import BREAKAGE_RELEASE
+
+    p, dmax = issue_point
+    for d in (dmax, 0.5 * dmax / 1.5):
+        both = inc.solve_releases(p, dmax=d, steps=60, releases=BREAKAGE_RELEASE, release_substeps=20, **options)
+        assert list(both) == list(BREAKAGE_RELEASE)
+        for how in BREAKAGE_RELEASE:
+            _same_curve(both[how], inc.solve(p, dmax=d, steps=60, breakage_release=how, release_substeps=20,
+                                             **options))
+        assert (both["instantaneous"].breakage is None) == (d < dmax)
+        if d == dmax:  # the two releases differ at this point (issue #15): the test compares something
+            assert both["instantaneous"].breakage["F_after"] != both["gradual"].breakage["F_after"]

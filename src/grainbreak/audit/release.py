@@ -8,7 +8,7 @@ from __future__ import annotations
 from ..model.choices import BREAKAGE_RELEASE
 from ..model.parameters import figure_sets, resolve, resolve_choices
 from ..solve.closedform import breakage
-from ..solve.incremental import solve
+from ..solve.incremental import solve_releases
 from .entry import make_entry
 
 __all__ = ["release_effect", "release_entry"]
@@ -29,10 +29,12 @@ def release_effect(derived_mod, config) -> dict:
         p = resolve(config, name)
         Db = breakage(derived_mod, p, choices).Delta_b
         row = {}
+        # every release from the one path up to breakage (each curve that of its own solve call)
+        curves = solve_releases(p, dmax=sol["dmax_over_delta_b"] * Db, steps=sol["steps"],
+                                rotations=sol["rotations"], broken_tension=choices["broken_contact_tension"],
+                                releases=BREAKAGE_RELEASE, release_substeps=sol["release_substeps"])
         for how in BREAKAGE_RELEASE:
-            c = solve(p, dmax=sol["dmax_over_delta_b"] * Db, steps=sol["steps"], rotations=sol["rotations"],
-                      broken_tension=choices["broken_contact_tension"], breakage_release=how,
-                      release_substeps=sol["release_substeps"])
+            c = curves[how]
             b = c.breakage
             ia = b["index_after"]
             # at a cap with a cap > 0 (a contact in tension has a zero cap: its "rolling" is M = 0 anyway)

@@ -64,7 +64,7 @@ from .newton import equilibrate_robust, locate
 from .release import check_release, release, violations
 from .results import Curve, State, jsonable, zero_state
 
-__all__ = ["solve", "check_inputs", "Curve", "SolverError", "PARAMETERS", "Q_NAMES", "jsonable"]
+__all__ = ["solve", "solve_releases", "check_inputs", "Curve", "SolverError", "PARAMETERS", "Q_NAMES", "jsonable"]
 
 #: The 14 model parameters the solver needs
 PARAMETERS = MODEL_PARAMETERS
@@ -103,55 +103,93 @@ def solve(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
 
     p: the 14 model parameters (model.parameters.resolve).  Raises ConfigError (naming the key) on bad
     input and SolverError on a singular tangent or non-convergence."""
+    return solve_releases(p, dmax=dmax, steps=steps, rotations=rotations, broken_tension=broken_tension,
+                          broken_history=broken_history, releases=(breakage_release,),
+                          release_substeps=release_substeps)[breakage_release]
+
+
+def solve_releases(p: dict, *, dmax: float, steps: int = 200, rotations: str = "free",
+                   broken_tension: str = "spring", broken_history: str = "reference",
+                   releases=("instantaneous",), release_substeps: int = 100) -> dict:
+    """`solve` under each breakage release of `releases`: {release: Curve}, each the Curve of its own
+    `solve` call, value for value.  The path up to breakage does not depend on the release, and is
+    computed once; from the breakage on, each release continues from the same located state."""
     p, dmax, steps = check_inputs(p, dmax, steps, rotations, broken_tension)
     if broken_history not in BROKEN_HISTORY:
         raise ConfigError(f"broken_history = {broken_history!r}: must be one of {', '.join(BROKEN_HISTORY)}")
-    check_release(breakage_release, release_substeps)
+    releases = tuple(dict.fromkeys(releases))
+    for how in releases:
+        check_release(how, release_substeps)
     asm = Assembly(p, rotations, broken_tension)
     st0 = zero_state(asm.nq)
     points = [st0]
     kinds = ["step"]
-    breakage = None
     q_prev = None
     grid = -dmax * np.arange(steps + 1) / steps
     for k in range(1, steps + 1):
         asm.step = k
         D1 = float(grid[k])
-        if q_prev is not None and st0.Delta != q_prev[0]:
-            guess = st0.q + (st0.q - q_prev[1]) * (D1 - st0.Delta) / (st0.Delta - q_prev[0])
-        else:
-            guess = st0.q.copy()
-        st1 = equilibrate_robust(asm, st0, D1, guess, st0.broken)
+        st1 = equilibrate_robust(asm, st0, D1, _guess(st0, q_prev, D1), st0.broken)
         if not st0.broken and asm.any_met(st1):
             stb, gb, labels = locate(asm, st0, st1)
-            met = [labels[i] for i in np.argsort(-gb) if gb[i] >= -1e-9]
-            j = int(np.flatnonzero(gb >= gb.max() - 1e-9)[0])  # ties (4-3 / 4-2 by symmetry): first
-            # switch the bonds to the post-breakage laws at the same Delta (broken_history: springs from
-            # the reference configuration, s^p = w^p = 0, or unstretched at breakage)
-            base = State(stb.Delta, stb.q, stb.g, stb.f, stb.sp.copy(), stb.wp.copy(), True,
-                          stb.sliding, stb.rolling, stb.open, stb.capped_lateral)
-            for i in BONDS:
-                fresh = broken_history == "breakage"
-                base.sp[i] = stb.g[i, 1] if fresh else 0.0
-                base.wp[i] = stb.g[i, 2] if fresh else 0.0
-            sta, d_drop = release(asm, base, stb.Delta, stb.q, breakage_release, release_substeps)
-            points += [stb, sta]
-            kinds += ["before", "after"]
-            breakage = {"Delta_b": -stb.Delta, "F_b": stb.F, "F_after": sta.F,
-                        "criterion": labels[j][1], "contact": labels[j][0],
-                        "met": [f"{c}:{crit}" for c, crit in dict.fromkeys(met)],
-                        "step": k, "index_before": len(points) - 2, "index_after": len(points) - 1,
-                        "sliding_after": [CONTACT_NAMES[i] for i in range(NC) if sta.sliding[i]],
-                        "rolling_after": [CONTACT_NAMES[i] for i in range(NC) if sta.rolling[i]],
-                        "open_after": [CONTACT_NAMES[i] for i in range(NC) if sta.open[i]],
-                        "release": breakage_release, "_D_drop": d_drop,
-                        # the end state against every law and cap (one step: also the flow rule of the step)
-                        "law_check": violations(asm, base, sta, one_step=breakage_release == "instantaneous")}
-            q_prev = None
-            st0 = sta
-            if D1 == stb.Delta:
-                continue
-            st1 = equilibrate_robust(asm, st0, D1, st0.q, True)
+            return {how: _after_breakage(asm, grid, k, points, kinds, stb, gb, labels, broken_history, how,
+                                         release_substeps) for how in releases}
+        q_prev = (st0.Delta, st0.q)
+        points.append(st1)
+        kinds.append("step")
+        st0 = st1
+    return {how: _curve(asm, list(points), list(kinds), None, broken_history) for how in releases}
+
+
+def _guess(st0, q_prev, D1):
+    """The start of Newton at D1: extrapolated along the last step, or the last state."""
+    if q_prev is not None and st0.Delta != q_prev[0]:
+        return st0.q + (st0.q - q_prev[1]) * (D1 - st0.Delta) / (st0.Delta - q_prev[0])
+    return st0.q.copy()
+
+
+def _after_breakage(asm, grid, k, points, kinds, stb, gb, labels, broken_history, breakage_release,
+                    release_substeps):
+    """The rest of the push from the breakage located in step k (state stb, criteria gb, labels) under
+    one release: points and kinds up to breakage are not changed (each release extends its own copy)."""
+    asm.step = k
+    D1 = float(grid[k])
+    points, kinds = list(points), list(kinds)
+    met = [labels[i] for i in np.argsort(-gb) if gb[i] >= -1e-9]
+    j = int(np.flatnonzero(gb >= gb.max() - 1e-9)[0])  # ties (4-3 / 4-2 by symmetry): first
+    # switch the bonds to the post-breakage laws at the same Delta (broken_history: springs from
+    # the reference configuration, s^p = w^p = 0, or unstretched at breakage)
+    base = State(stb.Delta, stb.q, stb.g, stb.f, stb.sp.copy(), stb.wp.copy(), True,
+                 stb.sliding, stb.rolling, stb.open, stb.capped_lateral)
+    for i in BONDS:
+        fresh = broken_history == "breakage"
+        base.sp[i] = stb.g[i, 1] if fresh else 0.0
+        base.wp[i] = stb.g[i, 2] if fresh else 0.0
+    sta, d_drop = release(asm, base, stb.Delta, stb.q, breakage_release, release_substeps)
+    points += [stb, sta]
+    kinds += ["before", "after"]
+    breakage = {"Delta_b": -stb.Delta, "F_b": stb.F, "F_after": sta.F,
+                "criterion": labels[j][1], "contact": labels[j][0],
+                "met": [f"{c}:{crit}" for c, crit in dict.fromkeys(met)],
+                "step": k, "index_before": len(points) - 2, "index_after": len(points) - 1,
+                "sliding_after": [CONTACT_NAMES[i] for i in range(NC) if sta.sliding[i]],
+                "rolling_after": [CONTACT_NAMES[i] for i in range(NC) if sta.rolling[i]],
+                "open_after": [CONTACT_NAMES[i] for i in range(NC) if sta.open[i]],
+                "release": breakage_release, "_D_drop": d_drop,
+                # the end state against every law and cap (one step: also the flow rule of the step)
+                "law_check": violations(asm, base, sta, one_step=breakage_release == "instantaneous")}
+    q_prev = None
+    st0 = sta
+    if D1 != stb.Delta:
+        st1 = equilibrate_robust(asm, st0, D1, st0.q, True)
+        q_prev = (st0.Delta, st0.q)
+        points.append(st1)
+        kinds.append("step")
+        st0 = st1
+    for k2 in range(k + 1, len(grid)):
+        asm.step = k2
+        D1 = float(grid[k2])
+        st1 = equilibrate_robust(asm, st0, D1, _guess(st0, q_prev, D1), st0.broken)
         q_prev = (st0.Delta, st0.q)
         points.append(st1)
         kinds.append("step")
