@@ -165,7 +165,7 @@ def test_every_release_from_one_path_is_its_own_solve_value_for_value(issue_poin
     from grainbreak.model.choices import BREAKAGE_RELEASE
 
     p, dmax = issue_point
-    for d in (dmax, 0.5 * dmax / 1.5):
+    for d in (dmax, dmax / 3):  # dmax = 1.5 Delta_b (issue_point): through breakage, and short of it
         both = inc.solve_releases(p, dmax=d, steps=60, releases=BREAKAGE_RELEASE, release_substeps=20, **options)
         assert list(both) == list(BREAKAGE_RELEASE)
         for how in BREAKAGE_RELEASE:

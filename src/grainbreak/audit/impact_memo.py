@@ -29,15 +29,15 @@ STATIC, EQUATION = "impact", "impact_equation"
 
 
 def _by_equation(entries) -> dict:
-    """{equation id: [the IMPACT_FIELDS of its entries, in order]}, in the order the ids first appear."""
+    """{equation id: its entries, in order}, in the order the ids first appear."""
     out = {}
     for e in entries:
-        out.setdefault(str(e.get("id")), []).append({k: e.get(k) for k in IMPACT_FIELDS})
+        out.setdefault(str(e.get("id")), []).append(e)
     return out
 
 
 def impact_keys(entries, files: dict, config: str) -> dict:
-    """The keys: {STATIC: key of the part no erratum changes, equation id: key of its errata' impact}.
+    """The keys: {STATIC: key of the part no erratum changes, equation id: key of the impact of its errata}.
     Each hashes the bytes of the input files `files` ({name: path}, IMPACT_INPUTS) and of every source
     file of this module's import closure (the impact's code, the lazy imports included; inputs_key: base
     names and bytes) and the job's config (its params string); an equation's key also the
@@ -46,7 +46,8 @@ def impact_keys(entries, files: dict, config: str) -> dict:
     base = digest("impact", config, inputs_key(code_files([__name__])),
                   *[f"{k}:{file_digest(files[k])}" for k in sorted(files)])
     keys = {STATIC: digest(base, STATIC)}
-    for eq, fields in _by_equation(entries).items():
+    for eq, es in _by_equation(entries).items():
+        fields = [{k: e.get(k) for k in IMPACT_FIELDS} for e in es]
         keys[eq] = digest(base, EQUATION, eq, json.dumps(fields, sort_keys=True, default=str))
     return keys
 
@@ -65,10 +66,7 @@ def impact_json(checks: dict, inputs, cfg: dict, config: str, memo: Memo | None)
         if memo is not None:
             memo.put(STATIC, keys[STATIC], static)
     impact, changes = {}, {}
-    groups = {}
-    for e in checks["entries"]:
-        groups.setdefault(str(e.get("id")), []).append(e)
-    for eq, entries in groups.items():
+    for eq, entries in _by_equation(checks["entries"]).items():
         part = memo.get(EQUATION, keys[eq]) if memo is not None else None
         if part is None:
             part = _json(ctx.errata(entries))
@@ -88,8 +86,8 @@ def _json(value):
 
 
 class _Inputs:
-    """The job's inputs, each read (a generated module loaded, the model solved) only when a part that
-    is computed needs it: sympy and the solver are imported here, where they are needed."""
+    """The job's inputs, read once a part is computed, a generated module only once that part looks at
+    it: sympy and the solver are imported in grainbreak.audit.impact where a part needs them."""
 
     def __init__(self, inputs, cfg):
         self.inputs, self.cfg = inputs, cfg
@@ -130,7 +128,7 @@ class _Inputs:
 
         derived, printed = self.module("derived"), self.module("printed")
         extra = parameter_entries(self.printed_params, self.cfg)
-        attach(extra, derived, printed, self.cfg, self.choices, self.printed_params, _LazyNames(self))
+        attach(extra, derived, printed, self.cfg, self.choices, self.printed_params, self.symbol_names)
         with open(self.inputs.model, encoding="utf-8") as fh:
             model = json.load(fh)["entries"]
         return {"extra_entries": [e.to_dict() for e in extra] + model,
@@ -144,7 +142,7 @@ class _Inputs:
 
         es = [Entry(**e) for e in entries]
         attach(es, self.module("derived"), self.module("printed"), self.cfg, self.choices, self.printed_params,
-               _LazyNames(self))
+               self.symbol_names)
         return {"impact": {f"{e.id}/{e.item}": e.impact for e in es if e.impact},
                 "changes_figure": {f"{e.id}/{e.item}": e.changes_figure for e in es if e.changes_figure}}
 
@@ -162,12 +160,3 @@ class _Lazy:
             self._module = self._load()
         return getattr(self._module, name)
 
-
-class _LazyNames:
-    """paper/symbols.yaml's names, read at the first iteration."""
-
-    def __init__(self, ctx):
-        self._ctx = ctx
-
-    def __iter__(self):
-        return iter(self._ctx.symbol_names)

@@ -21,8 +21,8 @@ import tempfile
 import time
 
 from .jobs import TRACE_ENV
-from .jobserver import (ALLOCATION_ENV, HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD, SOCKET_ENV,
-                        SWITCH_ENV, line, mark_forked)
+from .jobserver import (ALLOCATION_ENV, HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD,
+                        SOCKET_ENV, SWITCH_ENV, line, mark_forked)
 
 __all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
 

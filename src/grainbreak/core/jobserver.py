@@ -59,8 +59,8 @@ import struct
 import sys
 import time
 
-__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR", "ONE_THREAD",
-           "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
+__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
+           "ONE_THREAD", "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
 SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
