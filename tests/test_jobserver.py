@@ -120,6 +120,7 @@ def test_a_job_runs_in_a_fork_with_the_callers_state(tmp_path, server):
     assert server.proc.poll() is None  # the server goes on
     # the job's record (grainbreak.core.jobs) spans the waiting process too: its start and its CPU time
     assert out["caller"]["started"] <= out["own_start"] and out["caller"]["cpu_s"] > 0
+    assert out["caller"]["before_preamble"] is True  # this probe never imports Snakemake
 
 
 @pytest.mark.parametrize("mode, code, stderr", [
@@ -195,13 +196,70 @@ def test_otherwise_the_job_runs_in_its_own_process(tmp_path, server, extra):
     info = json.loads(out.splitlines()[0])
     assert proc.returncode == 0, err
     assert info["forked"] is False and info["pid"] == proc.pid
-    assert info["caller"] == {"started": None, "cpu_s": 0.0}
+    assert info["caller"] == {"started": None, "cpu_s": 0.0, "before_preamble": False}
 
 
 def test_a_server_that_is_not_ready_is_not_waited_for(tmp_path):
     """Before the preload is done there is no socket at the path (it is renamed into place after)."""
     r, out = _run(tmp_path, SimpleNamespace(path=tmp_path / "absent" / "socket"), "plain")
     assert r.returncode == 0 and out["forked"] is False
+
+
+# what a job's preamble records: the process it ran in, whether that was a fork, sys.path as it found it
+PREAMBLE = """import json, os, sys
+from grainbreak.core import jobserver
+print(json.dumps({"pid": os.getpid(), "forked": jobserver.forked(), "path": sys.path,
+                  "caller": jobserver.caller()}))
+"""
+
+
+class _Script:
+    """What snakemake.script.PythonScript.write_script reads of its job."""
+
+    def __init__(self, threads, source="print('the rule script')\n"):
+        self.threads, self.source = threads, source
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_snakemake_writes_the_hand_over_first_only_for_a_one_thread_job_and_only_while_a_server_runs(threads):
+    import io
+
+    from snakemake.script import PythonScript
+
+    def written():
+        fd = io.BytesIO()
+        PythonScript.write_script(_Script(threads), "#preamble\n", fd)
+        return fd.getvalue().decode()
+
+    before = written()
+    assert before == "#preamble\nprint('the rule script')\n"
+    restore = forkserver.hand_over_first(str(SRC))
+    assert restore is not None, "Snakemake's script writer is not the one hand_over_first wraps"
+    try:
+        during = written()
+    finally:
+        restore()
+    assert during == (forkserver.first_line(str(SRC)) if threads == 1 else "") + before
+    assert written() == before  # undone
+
+
+def test_the_first_line_hands_the_job_over_before_the_preamble_and_leaves_sys_path_as_it_was(tmp_path, server):
+    """The waiting process runs only the line; the fork runs the line again (doing nothing), then the
+    preamble and the script, with the sys.path the preamble would have seen in a process of its own."""
+    script = tmp_path / "job.py"
+    script.write_text(forkserver.first_line(str(SRC)) + PREAMBLE)
+    env = {k: v for k, v in os.environ.items() if k != jobserver.SOCKET_ENV}
+    env["PYTHONPATH"] = str(SRC)  # the preamble's own import of grainbreak, in both processes
+    alone = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
+    handed = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, env={**env, jobserver.SOCKET_ENV: str(server.path)})
+    out, err = handed.communicate(timeout=60)
+    assert alone.returncode == 0 and handed.returncode == 0, (alone.stderr, err)
+    a, h = json.loads(alone.stdout), json.loads(out)
+    assert a["forked"] is False and a["caller"]["before_preamble"] is False
+    assert h["forked"] is True and h["pid"] != handed.pid  # the preamble ran in the fork only
+    assert h["caller"]["before_preamble"] is True
+    assert h["path"] == a["path"]
 
 
 class _Dag:
@@ -274,6 +332,10 @@ def test_in_the_clean_build_most_jobs_ran_in_forks(clean_build):
     assert len(forked) >= len(records) // 2, (forked, len(records))
     # the jobs that start with the run come before the server is ready, and run by themselves
     assert "derive" not in forked
+    # the others were handed over by the line Snakemake wrote before its preamble (hand_over_first), but
+    # for a job whose line came just before the server was ready (its start() handed it over)
+    early = [r["job"] for r in records if r["forked"] and r["before_preamble"]]
+    assert len(early) >= len(forked) - 2, sorted(set(forked) - set(early))
 
 
 def test_a_socket_that_cannot_be_made_is_one_line_and_no_server(tmp_path, monkeypatch, capfd):

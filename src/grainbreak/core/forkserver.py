@@ -24,7 +24,8 @@ from .jobs import TRACE_ENV
 from .jobserver import (ALLOCATION_ENV, HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD,
                         SOCKET_ENV, SWITCH_ENV, line, mark_forked)
 
-__all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
+__all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "hand_over_first", "first_line",
+           "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -239,15 +240,63 @@ def serve(path, parent):
     Server(path, parent).run()
 
 
-class Handle:
-    """The running server of this Snakemake process: its process and its socket."""
+def first_line(src) -> str:
+    """The line put before Snakemake's preamble in a one-thread job's script while a server runs: it
+    hands the job over (grainbreak.core.jobserver.delegate) before the preamble imports Snakemake, and
+    leaves sys.path as it found it.  In the fork it runs again and does nothing (the job is forked)."""
+    return (f"import sys; sys.path.insert(0, {str(src)!r}); "
+            "from grainbreak.core.jobserver import delegate as _grainbreak_delegate; del sys.path[0]; "
+            "_grainbreak_delegate(1); del _grainbreak_delegate\n")
 
-    def __init__(self, proc, path):
-        self.proc, self.path = proc, path
+
+def hand_over_first(src):
+    """Have Snakemake write `first_line(src)` at the top of every one-thread job's script (its Python
+    `script:` writer, snakemake.script.PythonScript.write_script, wrapped), and return the function that
+    undoes it -- or None, and nothing changed, when that writer is not the one this wraps.
+
+    Why: a waiting process otherwise runs Snakemake's preamble before the script's own hand-over, and
+    unpickling the job's `snakemake` object imports Snakemake (0.13-0.2 s of CPU per job on this
+    machine, against 0.02-0.03 s for the line); the fork runs the preamble instead, with Snakemake
+    already imported by the server (PRELOAD).  A job of more threads gets no line and runs by itself,
+    as before (delegate).  The script's own bytes follow unchanged, and its start() still hands over a
+    job whose line found no server yet."""
+    import inspect
+
+    try:
+        from snakemake.script import PythonScript
+    except ImportError:
+        return None
+    original = PythonScript.__dict__.get("write_script")
+    if not callable(original) or list(inspect.signature(original).parameters) != ["self", "preamble", "fd"]:
+        return None
+    line_text = first_line(src).encode()
+
+    def write_script(self, preamble, fd):
+        if getattr(self, "threads", None) == 1:
+            fd.write(line_text)
+        original(self, preamble, fd)
+
+    PythonScript.write_script = write_script
+
+    def restore():
+        PythonScript.write_script = original
+
+    return restore
+
+
+class Handle:
+    """The running server of this Snakemake process: its process and its socket (and the undoing of
+    `hand_over_first`, when it was done)."""
+
+    def __init__(self, proc, path, restore=None):
+        self.proc, self.path, self.restore = proc, path, restore
 
     def stop(self):
         """Stop the server (SIGTERM: it kills the forks still running and removes its socket) and wait."""
         os.environ.pop(SOCKET_ENV, None)
+        if self.restore is not None:
+            self.restore()
+            self.restore = None
         if self.proc.poll() is None:
             self.proc.terminate()
         try:
@@ -326,4 +375,4 @@ def start_server(workflow, src) -> Handle | None:
             f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()})")
     proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL)
     os.environ[SOCKET_ENV] = path
-    return Handle(proc, path)
+    return Handle(proc, path, hand_over_first(src))

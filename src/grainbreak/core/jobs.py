@@ -124,6 +124,7 @@ def start(snakemake) -> dict:
             with open(os.path.join(trace, f"{job}.json"), "w") as fh:
                 json.dump({"job": job, "rule": snakemake.rule, "wildcards": wc, "modules": mods,
                            "config_reads": sorted(reads), "forked": jobserver.forked(),
+                           "before_preamble": handed_over["before_preamble"],
                            # wall clock (s since the epoch): the process's start and the record's writing;
                            # a forked job starts with the process that handed it over, and its CPU time is
                            # both processes' (the waiting one's until the hand-over)

@@ -14,9 +14,12 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     anyway, so a job's trace of the grainbreak modules it ran is what it was), then listens on a Unix
     socket in a fresh private directory, whose path it puts in SOCKET_ENV for the jobs;
     `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).
-  * A job's script calls grainbreak.core.jobs.start() first thing.  When SOCKET_ENV names a socket
-    that answers, start() hands the job over (`delegate`): it sends the server its script (Snakemake's
-    temporary file: the preamble with the pickled `snakemake` object, then the rule's script), its
+  * While the server runs, Snakemake writes one line before its preamble in each one-thread job's
+    script (grainbreak.core.forkserver.hand_over_first), which calls `delegate` before the preamble
+    imports Snakemake; a job whose line found no server yet tries again in its script's first call,
+    grainbreak.core.jobs.start().  When SOCKET_ENV names a socket that answers, `delegate` hands the
+    job over: it sends the server its script (Snakemake's temporary file: that line, the preamble with
+    the pickled `snakemake` object, then the rule's script), its
     argv, working directory, environment, umask and its stdin, stdout and stderr (the descriptors
     themselves), and waits.  The server forks; the fork takes those over and runs the script from its
     first line as `__main__`, as `python <script>` would, and its exit status becomes the waiting
@@ -36,11 +39,11 @@ What changes and what does not: the jobs' outputs are the same bytes (the figure
 derivation of a build with the server against one without: the second clean build of
 tests/test_reliability.py).  A forked job's trace (grainbreak.core.jobs) spans both of its processes:
 it starts when the waiting process started, and its CPU time is the fork's plus the waiting process's
-up to the hand-over (its interpreter's start, Snakemake's preamble); the imports are paid once, by the
-server, whose CPU time the trace records as JOB_SERVER_RECORD (in JOB_SERVER_DIR).  A study job's usage
-record (getrusage of its process) is the fork's alone.  Snakemake's `benchmark:` files sample the
-process tree of the waiting process, which the fork is not part of: their wall time is the job's,
-their CPU time and memory are the waiting process's only.
+up to the hand-over (its interpreter's start, and Snakemake's preamble when the line found no server);
+the imports are paid once, by the server, whose CPU time the trace records as JOB_SERVER_RECORD (in
+JOB_SERVER_DIR).  A study job's usage record (getrusage of its process) is the fork's alone.
+Snakemake's `benchmark:` files sample the process tree of the waiting process, which the fork is not
+part of: their wall time is the job's, their CPU time and memory are the waiting process's only.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); a job whose script imports something heavy before calling
 start() imports it twice (the workflow's scripts do not: tests/test_jobserver.py).  The fork shares
@@ -86,7 +89,7 @@ ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_
 
 HEADER = struct.Struct("!I")
 _FORKED = False  # this process is a fork of the server, running a job
-_CALLER = {"started": None, "cpu_s": 0.0}
+_CALLER = {"started": None, "cpu_s": 0.0, "before_preamble": False}
 
 
 def process_started():
@@ -104,7 +107,9 @@ def process_started():
 
 def caller() -> dict:
     """In a fork: the start (s since the epoch) and CPU time (s) of the process that handed the job over,
-    up to the hand-over; elsewhere started None and 0 s."""
+    up to the hand-over, and whether it handed it over before it had imported Snakemake (the first line
+    of grainbreak.core.forkserver.hand_over_first, not the script's start()); elsewhere started None,
+    0 s and False."""
     return dict(_CALLER)
 
 
@@ -117,7 +122,8 @@ def mark_forked(request: dict) -> None:
     """Called in a fork of the server (grainbreak.core.forkserver) before it runs the job's script."""
     global _FORKED
     _FORKED = True
-    _CALLER.update(started=request.get("started"), cpu_s=float(request.get("cpu_s", 0.0)))
+    _CALLER.update(started=request.get("started"), cpu_s=float(request.get("cpu_s", 0.0)),
+                   before_preamble=bool(request.get("before_preamble", False)))
 
 
 def line(msg):
@@ -153,7 +159,8 @@ def delegate(threads=1) -> None:
         t = os.times()
         request = json.dumps({"script": script, "argv": sys.argv, "cwd": os.getcwd(), "path": sys.path,
                               "env": dict(os.environ), "umask": umask, "started": process_started(),
-                              "cpu_s": t.user + t.system}).encode()
+                              "cpu_s": t.user + t.system,
+                              "before_preamble": "snakemake" not in sys.modules}).encode()
         socket.send_fds(sock, [HEADER.pack(len(request))], [0, 1, 2])
         sock.sendall(request)
         reader = sock.makefile("rb")
