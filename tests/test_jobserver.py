@@ -270,20 +270,24 @@ class _Dag:
         return iter(range(self.n))
 
 
-@pytest.mark.parametrize("local, n, switch, started", [
-    (True, jobserver.MIN_JOBS, None, True),
-    (True, jobserver.MIN_JOBS - 1, None, False),
-    (False, 30, None, False),  # a cluster executor
-    (True, 30, "0", False),
+@pytest.mark.parametrize("local, n, switch, started, deployment", [
+    (True, jobserver.MIN_JOBS, None, True, frozenset()),
+    (True, jobserver.MIN_JOBS - 1, None, False, frozenset()),
+    (False, 30, None, False, frozenset()),  # a cluster executor
+    (True, 30, "0", False, frozenset()),
+    (True, 30, None, False, frozenset({"conda"})),  # --use-conda: each job in its rule's environment
 ])
-def test_the_workflow_starts_a_server_only_for_a_local_run_of_several_jobs(monkeypatch, local, n, switch, started):
+def test_the_workflow_starts_a_server_only_for_a_local_run_of_several_jobs(monkeypatch, local, n, switch, started,
+                                                                           deployment):
     monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
     monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     if switch is None:
         monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
     else:
         monkeypatch.setenv(jobserver.SWITCH_ENV, switch)
-    handle = forkserver.start_server(SimpleNamespace(local_exec=local, dag=_Dag(n)), str(SRC))
+    workflow = SimpleNamespace(local_exec=local, dag=_Dag(n),
+                               deployment_settings=SimpleNamespace(deployment_method=deployment))
+    handle = forkserver.start_server(workflow, str(SRC))
     if not started:
         assert handle is None and jobserver.SOCKET_ENV not in os.environ
         return

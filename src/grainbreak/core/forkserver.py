@@ -352,6 +352,10 @@ def start_server(workflow, src) -> Handle | None:
         return None
     if os.environ.get(ALLOCATION_ENV) or not hasattr(socket, "send_fds") or not hasattr(os, "fork"):
         return None
+    # --use-conda, --use-apptainer, --use-envmodules: each job runs in the software stack its rule names,
+    # not in a fork of this interpreter
+    if getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None):
+        return None
     dag = getattr(workflow, "dag", None)
     try:
         n = sum(1 for _ in dag.needrun_jobs())

@@ -30,7 +30,8 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     behind (`grainbreak-jobs-*` under the temporary directory): the next server's start removes the
     folders whose socket refuses a connection (grainbreak.core.forkserver.remove_dead_sockets).
   * Anything else runs the job in its own process, as before: no server (a cluster executor, a run of
-    fewer than MIN_JOBS jobs, GRAINBREAK_JOB_SERVER=0, a job started before the server was ready --
+    fewer than MIN_JOBS jobs, GRAINBREAK_JOB_SERVER=0, a software deployment method such as
+    --use-conda, whose jobs run in their rules' environments, a job started before the server was ready --
     the socket appears only once PRELOAD is imported), a job with more than one thread (Snakemake sets
     the BLAS thread counts of a job's environment from its threads; the server's libraries were loaded
     for one), a job inside a SLURM allocation.
