@@ -221,7 +221,7 @@ class _Script:
 
 
 @pytest.mark.parametrize("threads", [1, 2])
-def test_snakemake_writes_the_hand_over_first_only_for_a_one_thread_job_and_only_while_a_server_runs(threads):
+def test_the_wrapped_writer_puts_the_hand_over_first_for_a_one_thread_job_only_and_is_undone(threads):
     import io
 
     from snakemake.script import PythonScript
