@@ -30,6 +30,7 @@ rule all:
     default_target: True
     input:
         rules.derive.output,
+        rules.codegen.output,
         rules.fig5.output,
         rules.fig6.output,
         rules.fig7.output,

@@ -35,7 +35,7 @@ ROBUSTNESS_JOBS = {"robustness_chunk", "robustness_merge"}
 FIT_JOBS = {"fit"}
 MANIFEST_JOB = {"manifest"}  # hashes every artefact: runs after any job
 MODEL_ENTRIES_JOB = {"model_entries"}  # Sec. 3 and release entries: from the model alone, not the equation files
-ALL_JOBS = ({"derive", "printed_closed_form", "fig5_data", "dem_run", "fig5", "check_claims", "all"} | ERRATA_JOBS
+ALL_JOBS = ({"derive", "codegen", "printed_closed_form", "fig5_data", "dem_run", "fig5", "check_claims", "all"} | ERRATA_JOBS
             | MODEL_ENTRIES_JOB
             | SEC3_JOBS | BENCH_JOBS | STUDY_JOBS | SHOW_JOBS | CAPTION_JOB | MANIFEST_JOB | FIT_JOBS)
 
@@ -124,7 +124,7 @@ def test_touch_fig5_script_reruns_only_fig5(built):
     assert set(stats) - {"all"} == {"fig5"} | SHOW_JOBS | MANIFEST_JOB, stats
     assert stats["fig5"] == 1
     assert rule_lines(dry.output) - {"all"} == {"fig5"} | SHOW_JOBS | MANIFEST_JOB
-    for rule in ("derive", "fig5_data", "printed_closed_form"):
+    for rule in ("derive", "codegen", "fig5_data", "printed_closed_form"):
         assert rule not in stats and rule not in rule_lines(dry.output)
     assert tree_state(work / "results") == before, "a dry run changed results/"
 
@@ -165,7 +165,7 @@ def test_one_figure_target_builds_only_its_inputs(tmp_path_factory):
     work = copy_repo(tmp_path_factory.mktemp("fig6only"))
     r = snakemake(work, "-j2", "-n", "results/figures/fig6.pdf")
     assert r.returncode == 0, r.output[-3000:]
-    assert set(job_stats(r.output)) == {"derive", "printed_closed_form", "sec3_data", "fig6"}, job_stats(r.output)
+    assert set(job_stats(r.output)) == {"derive", "codegen", "printed_closed_form", "sec3_data", "fig6"}, job_stats(r.output)
 
 
 @pytest.mark.parametrize("eq, expected", [

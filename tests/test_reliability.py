@@ -254,7 +254,7 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
 
 MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_report", "model_entries", "work_precision",
               "study_chunk", "study_merge", "stress_test"}  # the stress test reads the paper's constants for its sample
-NOT_MODEL_JOBS = {"derive", "printed_closed_form", "check_equations"}
+NOT_MODEL_JOBS = {"derive", "codegen", "printed_closed_form", "check_equations"}
 
 
 def planned_jobs(output: str) -> set[str]:
@@ -267,7 +267,7 @@ def planned_jobs(output: str) -> set[str]:
     (("paper_constants:", "mu_s: 0.7", "mu_s: 0.6"), MODEL_JOBS, NOT_MODEL_JOBS),
     (("choices:", "mu_m: 0.02", "mu_m: 0.55"), MODEL_JOBS, NOT_MODEL_JOBS),
     (("benchmarks:", "seed: 0", "seed: 1"), {"stress_test"},
-     {"derive", "fig5_data", "sec3_data", "check_claims", "check_equations", "study_merge", "work_precision"}),
+     {"derive", "codegen", "fig5_data", "sec3_data", "check_claims", "check_equations", "study_merge", "work_precision"}),
 ], ids=["paper-constant", "choice", "benchmark-seed"])
 def test_a_changed_parameter_reruns_the_jobs_that_read_it(clean_build, tmp_path, edit, runs, stays):
     """Each rule passes its script exactly the config it reads as a `params:` entry (job_config in

@@ -3,8 +3,8 @@ rule work_precision:
     log-log plot of error against run time (redrawn whenever the timings are taken: one job).
     """
     input:
-        derived=rules.derive.output.code,
-        mp_code=rules.derive.output.mp,
+        derived=rules.codegen.output.code,
+        mp_code=rules.codegen.output.mp,
         code=code("work_precision.py"),
     output:
         csv="results/benchmarks/work_precision.csv",
@@ -40,8 +40,8 @@ rule work_precision:
 rule stress_test:
     """float64 against the 50-digit reference over 12 decades of every stiffness ratio, with edges."""
     input:
-        derived=rules.derive.output.code,
-        mp_code=rules.derive.output.mp,
+        derived=rules.codegen.output.code,
+        mp_code=rules.codegen.output.mp,
         code=code("stress_test.py"),
     output:
         json="results/benchmarks/stress_test.json",

@@ -1,16 +1,13 @@
 rule derive:
-    """Symbolic derivation from geometry and contact laws; numerical code generated from it (numpy,
-    and mpmath: the 50-digit reference).  One thread (with the canonical form taken by factor alone, a
-    process pool for the energy-balance blocks no longer paid): the other core builds the printed
-    closed form, the curve fit and the DEM run meanwhile.
+    """Symbolic derivation from geometry and contact laws -> the artefact (JSON + LaTeX).  One thread (with
+    the canonical form taken by factor alone, a process pool for the energy-balance blocks no longer
+    paid): the other core builds the printed closed form, the curve fit and the DEM run meanwhile.
     """
     input:
         code=code("derive.py"),
     output:
         json="results/derivation/derivation.json",
         tex="results/derivation/derivation.tex",
-        code="results/derivation/closed_form.py",
-        mp="results/derivation/closed_form_mp.py",
     log:
         "results/logs/derive.log",
     benchmark:
@@ -21,6 +18,29 @@ rule derive:
     threads: 1
     script:
         "../scripts/derive.py"
+
+
+rule codegen:
+    """Numerical code generated from the derivation artefact (numpy, and mpmath: the 50-digit
+    reference), both from one common-subexpression pass.  Its own job so that the equation check, which
+    reads only the artefact, starts as soon as the artefact is written: on two cores the code generation
+    then runs in the slot the first jobs leave free."""
+    input:
+        json=rules.derive.output.json,
+        code=code("codegen.py"),
+    output:
+        code="results/derivation/closed_form.py",
+        mp="results/derivation/closed_form_mp.py",
+    log:
+        "results/logs/codegen.log",
+    benchmark:
+        "results/benchmarks/rules/codegen.tsv"
+    priority: 20  # every job that evaluates the derived closed form waits for it
+    conda:
+        "../envs/grainbreak.yaml"
+    threads: 1
+    script:
+        "../scripts/codegen.py"
 
 
 rule printed_closed_form:

@@ -24,7 +24,7 @@ rule check_claims:
     """The testable statements of Sec. 2.4 and Sec. 4, evaluated with both equation sets."""
     input:
         claims=f"{PAPER}/claims.yaml",
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         code=code("check_claims.py"),
     output:
@@ -46,7 +46,7 @@ rule model_entries:
     release): beside the equation checks, and not again when an equation file is edited.
     """
     input:
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         code=code("model_entries.py"),
     output:
         "results/errata/model_entries.json",
@@ -72,7 +72,7 @@ rule errata_report:
         claims="results/errata/claims.json",
         parameters=f"{PAPER}/parameters.yaml",
         symbols=f"{PAPER}/symbols.yaml",
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         model=rules.model_entries.output[0],
         fig5="results/data/fig5.json",

@@ -1,7 +1,7 @@
 rule fig5_data:
     """Every number Fig. 5 draws but the DEM's: both equation sets, the exact event path (no sympy)."""
     input:
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         code=code("fig5_data.py"),
     output:
@@ -50,7 +50,7 @@ rule sec3_data:
     """Every number Fig. 6 / Fig. 7 draws: both routes through breakage (closed form, exact event
     path), through Sec. 3."""
     input:
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         code=code("sec3_data.py"),
     output:

@@ -2,7 +2,7 @@ rule robustness_chunk:
     """One chunk of the robustness sample: every verdict at each of its points."""
     input:
         claims=f"{PAPER}/claims.yaml",
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         code=code("robustness_chunk.py"),
     output:
@@ -37,7 +37,7 @@ rule robustness_merge:
     input:
         chunks=robustness_chunks,
         claims=f"{PAPER}/claims.yaml",
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         printed=rules.printed_closed_form.output.code,
         code=code("robustness_merge.py"),
     output:

@@ -1,7 +1,7 @@
 rule study_chunk:
     """One chunk of a parameter study (its config entry is a param: editing it re-runs it)."""
     input:
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         code=code("study_chunk.py"),
     output:
         "results/studies/{study}/chunks/{chunk}.json",
@@ -29,7 +29,7 @@ rule study_merge:
     """A study's data, summary and figure."""
     input:
         chunks=study_chunks,
-        derived=rules.derive.output.code,
+        derived=rules.codegen.output.code,
         code=code("study_merge.py"),
     output:
         csv="results/studies/{study}/data.csv",
