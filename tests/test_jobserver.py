@@ -1,4 +1,4 @@
-"""The job server (grainbreak.core.jobserver, grainbreak.core.forkserver): a job handed over to it runs in a fork that has the
+"""The job server (grainbreak.core.jobserver, forkserver, serverhooks): a job handed over to it runs in a fork that has the
 caller's working directory, arguments, environment, umask and standard streams, and the caller ends
 with the fork's exit status; a caller that dies takes its fork with it, and so does a server that dies;
 without a server (or with it switched off) a job runs in its own process.  In the clean build most
@@ -19,7 +19,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from grainbreak.core import forkserver, jobserver
+from grainbreak.core import jobserver, serverhooks
 
 REPO = Path(__file__).resolve().parent.parent
 SRC = REPO / "src"
@@ -27,7 +27,7 @@ SRC = REPO / "src"
 JOB = f"""
 import json, os, signal, sys, time
 sys.path.insert(0, {str(SRC)!r})
-from grainbreak.core import forkserver, jobserver
+from grainbreak.core import jobserver
 jobserver.delegate(int(os.environ.get("PROBE_THREADS", "1")))
 mode = sys.argv[1]
 umask = os.umask(0); os.umask(umask)
@@ -199,10 +199,122 @@ def test_otherwise_the_job_runs_in_its_own_process(tmp_path, server, extra):
     assert info["caller"] == {"started": None, "cpu_s": 0.0, "before_preamble": False}
 
 
-def test_a_server_that_is_not_ready_is_not_waited_for(tmp_path):
-    """Before the preload is done there is no socket at the path (it is renamed into place after)."""
+def test_a_server_that_is_not_there_is_not_waited_for(tmp_path):
+    """No socket at the path (a server not started yet, or gone): the job runs by itself at once."""
     r, out = _run(tmp_path, SimpleNamespace(path=tmp_path / "absent" / "socket"), "plain")
     assert r.returncode == 0 and out["forked"] is False
+
+
+SLOW = "import time; time.sleep({s})\n"
+# what a job that probes the server's imports prints: was it forked, and which of the slow modules it had
+PROBE_MODULES = f"""import json, sys
+sys.path.insert(0, {str(SRC)!r})
+from grainbreak.core import jobserver
+jobserver.delegate(1)
+print(json.dumps({{"forked": jobserver.forked(), "first": "slow_first" in sys.modules,
+                  "later": "slow_later" in sys.modules}}))
+"""
+
+
+def test_a_job_that_comes_while_the_server_imports_waits_for_its_first_modules(tmp_path):
+    """The socket is there before the imports: a job that connects meanwhile waits until the first
+    PRELOAD_FIRST modules are imported and is forked with them; the later modules are imported between
+    jobs, so a job after that has them too."""
+    mods = tmp_path / "mods"
+    mods.mkdir()
+    (mods / "slow_first.py").write_text(SLOW.format(s=1.0))
+    (mods / "slow_later.py").write_text(SLOW.format(s=1.0))
+    folder = tmp_path / "s"
+    folder.mkdir()
+    path = folder / "socket"
+    code = (f"import os, sys; sys.path[:0] = [{str(SRC)!r}, {str(mods)!r}]; "
+            "from grainbreak.core.forkserver import Server; "
+            f"Server({str(path)!r}, os.getppid()).run(preload=('json', 'slow_first', 'slow_later'), first=2)")
+    proc = subprocess.Popen([sys.executable, "-c", code])
+    try:
+        assert _wait(path.exists), "the server's socket did not appear"
+        script = tmp_path / "probe.py"
+        script.write_text(PROBE_MODULES)
+        env = {**os.environ, jobserver.SOCKET_ENV: str(path)}
+        t0 = time.monotonic()
+        early = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
+        waited = time.monotonic() - t0
+        assert early.returncode == 0, early.stderr
+        assert json.loads(early.stdout)["forked"] is True and json.loads(early.stdout)["first"] is True
+        assert waited > 0.3  # it came during slow_first's second and waited for it
+        assert _wait(lambda: json.loads(subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                                                       env=env, timeout=60).stdout)["later"], timeout=30)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+    assert proc.returncode == 0 and not folder.exists()
+
+
+def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_other(monkeypatch):
+    """start_early (the workflow, while it is read, for a cold build) starts a server no job is sent to;
+    onstart's start_server adopts it (same process, SOCKET_ENV now set) when the run is one for a server,
+    and stops it when not."""
+    monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
+    monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
+    monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
+    none = SimpleNamespace(deployment_method=frozenset())
+    early = serverhooks.start_early(str(SRC))
+    assert early is not None and jobserver.SOCKET_ENV not in os.environ
+    handle = serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30), deployment_settings=none),
+                                     str(SRC), early=early)
+    try:
+        assert handle.proc is early.proc and os.environ[jobserver.SOCKET_ENV] == early.path
+        assert _wait(lambda: os.path.exists(handle.path), timeout=120)
+    finally:
+        handle.stop()
+    assert handle.proc.returncode == 0 and not os.path.exists(os.path.dirname(handle.path))
+    for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(jobserver.MIN_JOBS - 1), deployment_settings=none),
+                     SimpleNamespace(local_exec=False, dag=_Dag(30), deployment_settings=none)):
+        early = serverhooks.start_early(str(SRC))
+        assert serverhooks.start_server(workflow, str(SRC), early=early) is None
+        assert early.proc.returncode is not None and jobserver.SOCKET_ENV not in os.environ
+        assert _wait(lambda: not os.path.exists(os.path.dirname(early.path)))
+
+
+def test_an_early_server_that_no_run_adopts_ends_by_itself(tmp_path):
+    """A server started early for a run that never reached onstart (a dry run, --no-hooks, an API caller
+    that goes on) ends after its time without a job, and removes its socket."""
+    folder = tmp_path / "s"
+    folder.mkdir()
+    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import serve; "
+            f"serve({str(folder / 'socket')!r}, os.getppid(), 0.5)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    assert not folder.exists()
+
+
+def test_a_server_ends_with_the_snakemake_that_started_it_even_killed(tmp_path):
+    """The server asks the kernel for SIGTERM when its parent dies (PR_SET_PDEATHSIG; its loop also checks
+    its parent): a Snakemake killed with SIGKILL leaves no server and no socket."""
+    code = (f"import os, sys, time; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core import serverhooks; "
+            "h = serverhooks.start_early(sys.argv[1]); print(h.proc.pid, h.path, flush=True); time.sleep(60)")
+    env = {k: v for k, v in os.environ.items() if k not in (jobserver.SWITCH_ENV, jobserver.ALLOCATION_ENV)}
+    parent = subprocess.Popen([sys.executable, "-c", code, str(SRC)], stdout=subprocess.PIPE, text=True,
+                              env={**env, "TMPDIR": str(tmp_path)})
+    pid, path = parent.stdout.readline().split()
+    assert _wait(lambda: os.path.exists(path), timeout=60)
+    parent.kill()
+    parent.wait(timeout=10)
+    assert _wait(lambda: not _alive(int(pid)), timeout=30), "the server outlived its parent"
+    assert _wait(lambda: not os.path.exists(os.path.dirname(path)))
+
+
+def test_a_dry_run_of_a_cold_build_leaves_no_server_behind(tmp_path):
+    """A fresh copy (no derivation artefact) starts a server while the workflow is read; a dry run never
+    reaches onstart, and its server ends with it: no process, no socket folder."""
+    from repo_copy import copy_repo, snakemake
+
+    work = copy_repo(tmp_path / "repo")
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    r = snakemake(work, "-j2", "-n", env={"TMPDIR": str(tmp)})
+    assert r.returncode == 0, r.output[-3000:]
+    assert _wait(lambda: not list(tmp.glob(serverhooks.PREFIX + "*")), timeout=30), list(tmp.iterdir())
 
 
 # what a job's preamble records: the process it ran in, whether that was a fork, sys.path as it found it
@@ -233,13 +345,13 @@ def test_the_wrapped_writer_puts_the_hand_over_first_for_a_one_thread_job_only_a
 
     before = written()
     assert before == "#preamble\nprint('the rule script')\n"
-    restore = forkserver.hand_over_first(str(SRC))
+    restore = serverhooks.hand_over_first(str(SRC))
     assert restore is not None, "Snakemake's script writer is not the one hand_over_first wraps"
     try:
         during = written()
     finally:
         restore()
-    assert during == (forkserver.first_line(str(SRC)) if threads == 1 else "") + before
+    assert during == (serverhooks.first_line(str(SRC)) if threads == 1 else "") + before
     assert written() == before  # undone
 
 
@@ -247,7 +359,7 @@ def test_the_first_line_hands_the_job_over_before_the_preamble_and_leaves_sys_pa
     """The waiting process runs only the line; the fork runs the line again (doing nothing), then the
     preamble and the script, with the sys.path the preamble would have seen in a process of its own."""
     script = tmp_path / "job.py"
-    script.write_text(forkserver.first_line(str(SRC)) + PREAMBLE)
+    script.write_text(serverhooks.first_line(str(SRC)) + PREAMBLE)
     env = {k: v for k, v in os.environ.items() if k != jobserver.SOCKET_ENV}
     env["PYTHONPATH"] = str(SRC)  # the preamble's own import of grainbreak, in both processes
     alone = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
@@ -287,7 +399,7 @@ def test_the_workflow_starts_a_server_only_for_a_local_run_of_several_jobs(monke
         monkeypatch.setenv(jobserver.SWITCH_ENV, switch)
     workflow = SimpleNamespace(local_exec=local, dag=_Dag(n),
                                deployment_settings=SimpleNamespace(deployment_method=deployment))
-    handle = forkserver.start_server(workflow, str(SRC))
+    handle = serverhooks.start_server(workflow, str(SRC))
     if not started:
         assert handle is None and jobserver.SOCKET_ENV not in os.environ
         return
@@ -334,8 +446,9 @@ def test_in_the_clean_build_most_jobs_ran_in_forks(clean_build):
     assert len(servers) == 1 and servers[0]["job"] == jobserver.JOB_SERVER_RECORD
     assert servers[0]["forks"] == len(forked)
     assert len(forked) >= len(records) // 2, (forked, len(records))
-    # the jobs that start with the run come before the server is ready, and run by themselves
-    assert "derive" not in forked
+    # a cold build starts the server while the workflow is read (start_early): the first jobs, the
+    # derivation and the printed closed form, are forked too
+    assert {"derive", "printed_closed_form"} <= set(forked), forked
     # the others were handed over by the line Snakemake wrote before its preamble (hand_over_first), but
     # for a job whose line came just before the server was ready (its start() handed it over)
     early = [r["job"] for r in records if r["forked"] and r["before_preamble"]]
@@ -357,7 +470,7 @@ def test_a_socket_that_cannot_be_made_is_one_line_and_no_server(tmp_path, monkey
     monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     monkeypatch.setattr("tempfile.tempdir", None)  # read TMPDIR again
     capfd.readouterr()
-    assert forkserver.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30)), str(SRC)) is None
+    assert serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30)), str(SRC)) is None
     assert list(deep.iterdir()) == [] and jobserver.SOCKET_ENV not in os.environ
     err = capfd.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("grainbreak: job server: the temporary folder's path is too long"), err
@@ -383,7 +496,7 @@ def test_the_socket_folders_of_killed_runs_are_removed_and_no_other(tmp_path, se
     import socket as sk
 
     def folder(name, with_socket):
-        d = tmp_path / f"{forkserver.PREFIX}{name}"
+        d = tmp_path / f"{serverhooks.PREFIX}{name}"
         d.mkdir()
         if with_socket:  # a socket bound, then its listener gone: what SIGKILL leaves
             s = sk.socket(sk.AF_UNIX, sk.SOCK_STREAM)
@@ -392,13 +505,13 @@ def test_the_socket_folders_of_killed_runs_are_removed_and_no_other(tmp_path, se
         return d
 
     dead, starting, old = folder("dead", True), folder("starting", False), folder("killed-importing", False)
-    os.utime(old, (time.time() - forkserver.STALE_S - 60,) * 2)
-    live = tmp_path / f"{forkserver.PREFIX}live"
+    os.utime(old, (time.time() - serverhooks.STALE_S - 60,) * 2)
+    live = tmp_path / f"{serverhooks.PREFIX}live"
     live.mkdir()
     (live / "socket").symlink_to(server.path)  # answers: a live server
     other = tmp_path / "unrelated"
     other.mkdir()
-    assert sorted(forkserver.remove_dead_sockets(str(tmp_path))) == sorted([str(dead), str(old)])
+    assert sorted(serverhooks.remove_dead_sockets(str(tmp_path))) == sorted([str(dead), str(old)])
     assert not dead.exists() and not old.exists()
     assert starting.exists() and live.exists() and other.exists()
     r, out = _run(tmp_path, server, "plain")  # the live server still serves

@@ -40,7 +40,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                selection (greedy job selection, not Snakemake's integer program), quickexit
                (Snakemake's process after a no-op ends without the interpreter's teardown), jobserver
                (a local run's jobs forked from one process that has imported numpy, sympy, matplotlib)
-               and forkserver (that process, and the workflow's hooks that start and stop it)
+               forkserver (that process) and serverhooks (the workflow's side: start it, early for a
+               cold build, adopt it, stop it)
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
 subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the

@@ -254,6 +254,8 @@ ROBUSTNESS_SAMPLE = tuple(
 # (grainbreak.core.jobserver; GRAINBREAK_JOB_SERVER=0 runs each job in a fresh process); it is stopped
 # when the run ends, whether it succeeded or not.
 JOB_SERVER = []
+#: a server started while the workflow is read, for onstart to adopt (workflow/rules/derivation.smk)
+EARLY_SERVER = []
 
 
 def stop_job_server():
@@ -266,9 +268,13 @@ onstart:
     rate_limit_off(workflow)
     greedy_selection(workflow)
     # imported here: a no-op does not need it
-    from grainbreak.core.forkserver import start_server
+    from grainbreak.core.serverhooks import start_server
 
-    JOB_SERVER.append(start_server(workflow, SRC))
+    JOB_SERVER.append(
+        start_server(
+            workflow, SRC, early=EARLY_SERVER.pop() if EARLY_SERVER else None
+        )
+    )
 
 
 onsuccess:

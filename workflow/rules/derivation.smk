@@ -20,6 +20,17 @@ rule derive:
         "../scripts/derive.py"
 
 
+# A cold build (no derivation artefact yet): the job server starts now, while Snakemake reads the rest of
+# the workflow and builds the DAG, so that it has imported what the first jobs import (derive's and the
+# printed closed form's sympy) by the time they start; onstart adopts it when the run is one for a
+# server, and stops it otherwise (grainbreak.core.serverhooks.start_early).  Not for a no-op: the file is
+# there.
+if not os.path.exists(rules.derive.output.json):
+    from grainbreak.core.serverhooks import start_early
+
+    EARLY_SERVER.append(start_early(SRC))
+
+
 rule codegen:
     """Numerical code generated from the derivation artefact (numpy, and mpmath: the 50-digit
     reference), both from one common-subexpression pass.  Its own job so that the equation check, which

@@ -1,6 +1,6 @@
 """The job server's own side (grainbreak.core.jobserver says what it is for and how a run uses it):
-the process that imports PRELOAD once, listens on its socket and forks each job it is handed; and the
-workflow's hooks that start and stop it (workflow/rules/common.smk: onstart, onsuccess, onerror).
+the process that listens on its socket, imports PRELOAD once and forks each job it is handed.  The
+workflow's side, which starts, adopts and stops it, is grainbreak.core.serverhooks.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); one thread, so that no lock is held at a fork.
 """
@@ -17,26 +17,19 @@ import signal
 import socket
 import struct
 import sys
-import tempfile
 import time
 
 from .jobs import TRACE_ENV
-from .jobserver import (ALLOCATION_ENV, HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, MIN_JOBS, ONE_THREAD, PRELOAD,
-                        SOCKET_ENV, SWITCH_ENV, line, mark_forked)
+from .jobserver import HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, line, mark_forked
 
-__all__ = ["Server", "serve", "Handle", "start_server", "remove_dead_sockets", "hand_over_first", "first_line",
-           "MAX_SOCKET_PATH", "PREFIX", "STALE_S"]
+__all__ = ["Server", "serve"]
 
-#: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
-MAX_SOCKET_PATH = 108
-
-
-def _pdeathsig():
-    """Have the kernel kill this process when its parent (the server) dies (Linux; else nothing)."""
+def _pdeathsig(sig=signal.SIGKILL):
+    """Have the kernel send this process `sig` when its parent dies (Linux; else nothing)."""
     with contextlib.suppress(Exception):
         import ctypes
 
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(sig))  # PR_SET_PDEATHSIG
 
 
 def _exit_code(exc: SystemExit) -> int:
@@ -102,8 +95,8 @@ class Server:
     """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
     a fork (the loop forks between its own steps)."""
 
-    def __init__(self, path, parent):
-        self.path, self.parent = path, parent
+    def __init__(self, path, parent, unadopted_after=0):
+        self.path, self.parent, self.unadopted_after = path, parent, unadopted_after
         self.jobs = {}  # pid -> connection
         self.stopping = False
         self.t0 = time.perf_counter()
@@ -112,9 +105,8 @@ class Server:
     def _stop(self, sig, frame):
         self.stopping = True
 
-    def run(self, preload=PRELOAD):
-        os.environ.update(ONE_THREAD)
-        for name in preload:
+    def _preload(self, names):
+        for name in names:
             try:
                 importlib.import_module(name)
             except Exception as exc:  # a library missing here is imported by the job that needs it
@@ -123,42 +115,29 @@ class Server:
         # each of them by the collector's touching it): Python's advice for a server that forks
         gc.collect()
         gc.freeze()
+
+    def run(self, preload=PRELOAD, first=PRELOAD_FIRST):
+        """Listen, import preload[:first], then serve; the rest of preload is imported between jobs, one
+        module at a time, whenever no job waits (a job forked before that imports what it needs)."""
+        os.environ.update(ONE_THREAD)
+        signal.signal(signal.SIGTERM, self._stop)
+        # Ctrl-C reaches the whole process group: the jobs take it as they would without a server, and
+        # Snakemake, which then stops the server (onerror) once they are done
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        _pdeathsig(signal.SIGTERM)  # Snakemake gone (even by SIGKILL): stop as if it had stopped us
         ready = self.path + ".new"
         listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         try:
             listener.bind(ready)
             listener.listen(64)
-            os.rename(ready, self.path)  # the socket appears only now: a job before this runs by itself
+            # the socket appears before the imports: a job that connects meanwhile waits for them
+            os.rename(ready, self.path)
         except OSError as exc:  # no socket: every job runs by itself
             line(f"cannot listen at {self.path}: {exc.strerror or exc}; the jobs run in their own processes")
             listener.close()
             return
-        wake_r, wake_w = os.pipe()
-        os.set_blocking(wake_w, False)
-        os.set_blocking(wake_r, False)
-        signal.set_wakeup_fd(wake_w)
-        signal.signal(signal.SIGCHLD, lambda s, f: None)
-        signal.signal(signal.SIGTERM, self._stop)
-        # Ctrl-C reaches the whole process group: the jobs take it as they would without a server, and
-        # Snakemake, which then stops the server (onerror) once they are done
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        sel = selectors.DefaultSelector()
-        sel.register(listener, selectors.EVENT_READ, "accept")
-        sel.register(wake_r, selectors.EVENT_READ, "wake")
         try:
-            while not self.stopping and os.getppid() == self.parent:
-                for key, _ in sel.select(timeout=1.0):
-                    if key.data == "accept":
-                        self._accept(listener, sel, [listener.fileno(), wake_r, wake_w, sel.fileno()])
-                    elif key.data == "wake":
-                        with contextlib.suppress(OSError):
-                            os.read(wake_r, 512)
-                    else:  # a waiting process closed its end: it is gone, so goes its job
-                        pid = key.data
-                        sel.unregister(key.fileobj)
-                        with contextlib.suppress(OSError):
-                            os.kill(pid, signal.SIGKILL)
-                self._reap(sel)
+            self._serve(listener, list(preload[:first]), list(preload[first:]))
         finally:
             for pid in list(self.jobs):
                 with contextlib.suppress(OSError):
@@ -168,6 +147,36 @@ class Server:
             with contextlib.suppress(OSError):
                 os.rmdir(os.path.dirname(self.path))
             self._record()
+
+    def _serve(self, listener, first, later):
+        self._preload(first)
+        wake_r, wake_w = os.pipe()
+        os.set_blocking(wake_w, False)
+        os.set_blocking(wake_r, False)
+        signal.set_wakeup_fd(wake_w)
+        signal.signal(signal.SIGCHLD, lambda s, f: None)
+        sel = selectors.DefaultSelector()
+        sel.register(listener, selectors.EVENT_READ, "accept")
+        sel.register(wake_r, selectors.EVENT_READ, "wake")
+        while not self.stopping and os.getppid() == self.parent:
+            if self.unadopted_after and not self.forks and time.perf_counter() - self.t0 > self.unadopted_after:
+                return  # started early for a run that never came (serverhooks.start_early)
+            events = sel.select(timeout=0 if later else 1.0)
+            if later and not events:  # no job waits: the next module
+                self._preload([later.pop(0)])
+                continue
+            for key, _ in events:
+                if key.data == "accept":
+                    self._accept(listener, sel, [listener.fileno(), wake_r, wake_w, sel.fileno()])
+                elif key.data == "wake":
+                    with contextlib.suppress(OSError):
+                        os.read(wake_r, 512)
+                else:  # a waiting process closed its end: it is gone, so goes its job
+                    pid = key.data
+                    sel.unregister(key.fileobj)
+                    with contextlib.suppress(OSError):
+                        os.kill(pid, signal.SIGKILL)
+            self._reap(sel)
 
     def _accept(self, listener, sel, server_fds):
         conn, _ = listener.accept()
@@ -234,149 +243,8 @@ class Server:
                            "cpu_s": round(t.user + t.system, 3)}, fh, indent=1, sort_keys=True)
 
 
-def serve(path, parent):
-    """The server's program (started by `start_server`): preload, listen at `path`, fork jobs until
-    SIGTERM or until its parent (Snakemake) is gone."""
-    Server(path, parent).run()
-
-
-def first_line(src) -> str:
-    """The line put before Snakemake's preamble in a one-thread job's script while a server runs: it
-    hands the job over (grainbreak.core.jobserver.delegate) before the preamble imports Snakemake, and
-    leaves sys.path as it found it.  In the fork it runs again and does nothing (the job is forked)."""
-    return (f"import sys; sys.path.insert(0, {str(src)!r}); "
-            "from grainbreak.core.jobserver import delegate as _grainbreak_delegate; del sys.path[0]; "
-            "_grainbreak_delegate(1); del _grainbreak_delegate\n")
-
-
-def hand_over_first(src):
-    """Have Snakemake write `first_line(src)` at the top of every one-thread job's script (its Python
-    `script:` writer, snakemake.script.PythonScript.write_script, wrapped), and return the function that
-    undoes it -- or None, and nothing changed, when that writer is not the one this wraps.
-
-    Why: a waiting process otherwise runs Snakemake's preamble before the script's own hand-over, and
-    unpickling the job's `snakemake` object imports Snakemake (0.13-0.2 s of CPU per job on this
-    machine, against 0.02-0.03 s for the line); the fork runs the preamble instead, with Snakemake
-    already imported by the server (PRELOAD).  A job of more threads gets no line and runs by itself,
-    as before (delegate).  The script's own bytes follow unchanged, and its start() still hands over a
-    job whose line found no server yet."""
-    import inspect
-
-    try:
-        from snakemake.script import PythonScript
-    except ImportError:
-        return None
-    original = PythonScript.__dict__.get("write_script")
-    if not callable(original) or list(inspect.signature(original).parameters) != ["self", "preamble", "fd"]:
-        return None
-    line_text = first_line(src).encode()
-
-    def write_script(self, preamble, fd):
-        if getattr(self, "threads", None) == 1:
-            fd.write(line_text)
-        original(self, preamble, fd)
-
-    PythonScript.write_script = write_script
-
-    def restore():
-        PythonScript.write_script = original
-
-    return restore
-
-
-class Handle:
-    """The running server of this Snakemake process: its process and its socket (and the undoing of
-    `hand_over_first`, when it was done)."""
-
-    def __init__(self, proc, path, restore=None):
-        self.proc, self.path, self.restore = proc, path, restore
-
-    def stop(self):
-        """Stop the server (SIGTERM: it kills the forks still running and removes its socket) and wait."""
-        os.environ.pop(SOCKET_ENV, None)
-        if self.restore is not None:
-            self.restore()
-            self.restore = None
-        if self.proc.poll() is None:
-            self.proc.terminate()
-        try:
-            self.proc.wait(timeout=10)
-        except Exception:
-            self.proc.kill()
-            self.proc.wait()
-
-
-PREFIX = "grainbreak-jobs-"
-#: how old an empty socket folder must be to count as left behind (s)
-STALE_S = 3600
-
-
-def remove_dead_sockets(folder=None) -> list[str]:
-    """Remove the socket folders that killed runs left in the temporary directory: those of this user
-    whose socket is there and refuses a connection (its server is gone: a live one listens before its
-    socket appears), and the empty ones older than STALE_S (a server killed while importing, which
-    takes seconds).  A newer folder without its socket (a server still importing) is left alone."""
-    import glob
-
-    base = folder or tempfile.gettempdir()
-    removed = []
-    for empty in glob.glob(os.path.join(base, PREFIX + "*")):
-        with contextlib.suppress(OSError):
-            st = os.stat(empty)
-            if st.st_uid == os.getuid() and time.time() - st.st_mtime > STALE_S and not os.listdir(empty):
-                os.rmdir(empty)
-                removed.append(empty)
-    for path in glob.glob(os.path.join(base, PREFIX + "*", "socket")):
-        try:
-            if os.stat(path).st_uid != os.getuid():
-                continue
-            probe = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-            try:
-                probe.connect(path)
-                continue  # a live server
-            except ConnectionRefusedError:
-                pass
-            finally:
-                probe.close()
-            os.unlink(path)
-            os.rmdir(os.path.dirname(path))
-            removed.append(os.path.dirname(path))
-        except OSError:
-            continue
-    return removed
-
-
-def start_server(workflow, src) -> Handle | None:
-    """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used."""
-    if os.environ.get(SWITCH_ENV) == "0" or not getattr(workflow, "local_exec", False):
-        return None
-    if os.environ.get(ALLOCATION_ENV) or not hasattr(socket, "send_fds") or not hasattr(os, "fork"):
-        return None
-    # --use-conda, --use-apptainer, --use-envmodules: each job runs in the software stack its rule names,
-    # not in a fork of this interpreter
-    if getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None):
-        return None
-    dag = getattr(workflow, "dag", None)
-    try:
-        n = sum(1 for _ in dag.needrun_jobs())
-    except Exception:
-        n = 0
-    if n < MIN_JOBS:
-        return None
-    import subprocess
-
-    remove_dead_sockets()
-    try:
-        path = os.path.join(tempfile.mkdtemp(prefix=PREFIX), "socket")
-    except OSError as exc:
-        line(f"no temporary folder for its socket ({exc.strerror or exc}); the jobs run in their own processes")
-        return None
-    if len(os.fsencode(path)) + len(".new") >= MAX_SOCKET_PATH:  # too long for a Unix socket's address
-        os.rmdir(os.path.dirname(path))
-        line(f"the temporary folder's path is too long for a socket ({path}); the jobs run in their own processes")
-        return None
-    code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
-            f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()})")
-    proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL)
-    os.environ[SOCKET_ENV] = path
-    return Handle(proc, path, hand_over_first(src))
+def serve(path, parent, unadopted_after=0):
+    """The server's program (started by grainbreak.core.serverhooks): listen at `path`, preload, fork
+    jobs until SIGTERM or until its parent (Snakemake) is gone -- or, unadopted_after > 0, until that
+    many seconds have passed without a job."""
+    Server(path, parent, unadopted_after).run()

@@ -9,13 +9,20 @@ process that has already imported them starts with them in memory.
 How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.forkserver):
   * `onstart` (Snakemake calls it only when jobs are to run: not for a no-op or a dry run, not with
     --no-hooks) starts the server when the executor is local, the run has at least MIN_JOBS jobs and
-    the environment does not set GRAINBREAK_JOB_SERVER=0.  The server imports PRELOAD (only
-    third-party libraries: no module of grainbreak but this one's package, which every job imports
-    anyway, so a job's trace of the grainbreak modules it ran is what it was), then listens on a Unix
-    socket in a fresh private directory, whose path it puts in SOCKET_ENV for the jobs;
-    `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).
+    the environment does not set GRAINBREAK_JOB_SERVER=0, and puts its socket's path in SOCKET_ENV for
+    the jobs; `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).  In a
+    cold build (the derivation artefact missing) the server is started earlier, while Snakemake reads
+    the workflow (grainbreak.core.serverhooks.start_early, from workflow/rules/derivation.smk), and
+    `onstart` adopts it, or stops it when the run is not one for a server; one that no onstart adopts
+    (a dry run) ends with its Snakemake, or after UNADOPTED_S seconds without a job.
+  * The server listens on a Unix socket in a fresh private directory at once, imports the first
+    PRELOAD_FIRST modules of PRELOAD (what the first jobs of a cold build import), and then forks the
+    jobs that have connected meanwhile (they wait) and every later one; the rest of PRELOAD it imports
+    between jobs, one module at a time, while no job waits.  PRELOAD is third-party libraries only: no
+    module of grainbreak but this one's package, which every job imports anyway, so a job's trace of the
+    grainbreak modules it ran is what it was.
   * While the server runs, Snakemake writes one line before its preamble in each one-thread job's
-    script (grainbreak.core.forkserver.hand_over_first), which calls `delegate` before the preamble
+    script (grainbreak.core.serverhooks.hand_over_first), which calls `delegate` before the preamble
     imports Snakemake; a job whose line found no server yet tries again in its script's first call,
     grainbreak.core.jobs.start().  When SOCKET_ENV names a socket that answers, `delegate` hands the
     job over: it sends the server its script (Snakemake's temporary file: that line, the preamble with
@@ -26,13 +33,15 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     process's.  SIGTERM and SIGHUP sent to the waiting process are passed on to the fork (Ctrl-C's SIGINT
     reaches the fork itself: it is in Snakemake's process group, as the job would be); if the waiting
     process dies, the server kills the fork; if the server dies, the fork is killed (PR_SET_PDEATHSIG)
-    and the waiting process fails with one line.  A run killed with SIGKILL can leave the socket's folder
-    behind (`grainbreak-jobs-*` under the temporary directory): the next server's start removes the
-    folders whose socket refuses a connection (grainbreak.core.forkserver.remove_dead_sockets).
+    and the waiting process fails with one line; if Snakemake dies, even by SIGKILL, the kernel sends the
+    server SIGTERM (PR_SET_PDEATHSIG) and it ends as when stopped.  A server itself killed with SIGKILL
+    can leave the socket's folder behind (`grainbreak-jobs-*` under the temporary directory): the next
+    server's start removes the folders whose socket refuses a connection
+    (grainbreak.core.serverhooks.remove_dead_sockets).
   * Anything else runs the job in its own process, as before: no server (a cluster executor, a run of
     fewer than MIN_JOBS jobs, GRAINBREAK_JOB_SERVER=0, a software deployment method such as
-    --use-conda, whose jobs run in their rules' environments, a job started before the server was ready --
-    the socket appears only once PRELOAD is imported), a job with more than one thread (Snakemake sets
+    --use-conda, whose jobs run in their rules' environments, a job whose SOCKET_ENV names no socket), a
+    job with more than one thread (Snakemake sets
     the BLAS thread counts of a job's environment from its threads; the server's libraries were loaded
     for one), a job inside a SLURM allocation.
 
@@ -63,7 +72,7 @@ import struct
 import sys
 import time
 
-__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
+__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "PRELOAD_FIRST", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
            "ONE_THREAD", "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
@@ -73,8 +82,15 @@ SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
 #: set inside a SLURM allocation, where every job runs in its own process (and no server is started)
 ALLOCATION_ENV = "SLURM_JOB_ID"
 #: what the server imports before it listens: the libraries most jobs import
-PRELOAD = ("numpy", "yaml", "sympy", "matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",
-           "matplotlib.backends.backend_pdf", "snakemake.iocontainers", "snakemake.logging")
+PRELOAD = ("numpy", "yaml", "sympy", "snakemake.iocontainers", "snakemake.logging", "matplotlib", "matplotlib.pyplot",
+           "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
+           # what sympy imports on first use: simplify() looks for units (and so imports sympy.physics),
+           # Add.flatten for tensor expressions: 0.1-0.2 s of CPU in each job that simplifies
+           "sympy.physics.units", "sympy.tensor.tensor")
+#: how many of PRELOAD the server imports before it takes its first job: what the first jobs of a cold
+#: build import (`derive` and `printed_closed_form`: numpy, yaml, sympy; Snakemake's preamble).  The
+#: rest it imports between jobs, one module at a time, while no job waits (grainbreak.core.forkserver)
+PRELOAD_FIRST = 5
 #: the fewest jobs of a run (Snakemake's count, its target rule `all` included) for which a server is
 #: started: its imports cost about 1.5-2.5 s of CPU once, and the first jobs of a run start before it is
 #: ready.  Measured on this 2-core machine (alternating runs with and without it, README "Build speed"):
@@ -109,7 +125,7 @@ def process_started():
 def caller() -> dict:
     """In a fork: the start (s since the epoch) and CPU time (s) of the process that handed the job over,
     up to the hand-over, and whether it handed it over before it had imported Snakemake (the first line
-    of grainbreak.core.forkserver.hand_over_first, not the script's start()); elsewhere started None,
+    of grainbreak.core.serverhooks.hand_over_first, not the script's start()); elsewhere started None,
     0 s and False."""
     return dict(_CALLER)
 

@@ -1,0 +1,206 @@
+"""The workflow's side of the job server (grainbreak.core.jobserver says what it is for and how a run
+uses it): start it while the workflow is read for a cold build (`start_early`, from
+workflow/rules/derivation.smk) or in onstart (`start_server`, which adopts an early one or stops it);
+put the hand-over before Snakemake's preamble while it runs (`hand_over_first`); stop it (`Handle.stop`,
+onsuccess/onerror); remove the socket folders of killed runs (`remove_dead_sockets`).  The server
+process itself is grainbreak.core.forkserver.
+
+Limits: Linux (fork, SCM_RIGHTS, prctl).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import socket
+import sys
+import tempfile
+import time
+
+from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
+
+__all__ = ["Handle", "start_early", "start_server", "remove_dead_sockets", "hand_over_first", "first_line",
+           "MAX_SOCKET_PATH", "PREFIX", "STALE_S", "UNADOPTED_S"]
+
+#: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
+MAX_SOCKET_PATH = 108
+
+
+def first_line(src) -> str:
+    """The line put before Snakemake's preamble in a one-thread job's script while a server runs: it
+    hands the job over (grainbreak.core.jobserver.delegate) before the preamble imports Snakemake, and
+    leaves sys.path as it found it.  In the fork it runs again and does nothing (the job is forked)."""
+    return (f"import sys; sys.path.insert(0, {str(src)!r}); "
+            "from grainbreak.core.jobserver import delegate as _grainbreak_delegate; del sys.path[0]; "
+            "_grainbreak_delegate(1); del _grainbreak_delegate\n")
+
+
+def hand_over_first(src):
+    """Have Snakemake write `first_line(src)` at the top of every one-thread job's script (its Python
+    `script:` writer, snakemake.script.PythonScript.write_script, wrapped), and return the function that
+    undoes it -- or None, and nothing changed, when that writer is not the one this wraps.
+
+    Why: a waiting process otherwise runs Snakemake's preamble before the script's own hand-over, and
+    unpickling the job's `snakemake` object imports Snakemake (0.13-0.2 s of CPU per job on this
+    machine, against 0.02-0.03 s for the line); the fork runs the preamble instead, with Snakemake
+    already imported by the server (PRELOAD).  A job of more threads gets no line and runs by itself,
+    as before (delegate).  The script's own bytes follow unchanged, and its start() still hands over a
+    job whose line found no server yet."""
+    import inspect
+
+    try:
+        from snakemake.script import PythonScript
+    except ImportError:
+        return None
+    original = PythonScript.__dict__.get("write_script")
+    if not callable(original) or list(inspect.signature(original).parameters) != ["self", "preamble", "fd"]:
+        return None
+    line_text = first_line(src).encode()
+
+    def write_script(self, preamble, fd):
+        if getattr(self, "threads", None) == 1:
+            fd.write(line_text)
+        original(self, preamble, fd)
+
+    PythonScript.write_script = write_script
+
+    def restore():
+        PythonScript.write_script = original
+
+    return restore
+
+
+class Handle:
+    """The running server of this Snakemake process: its process and its socket (and the undoing of
+    `hand_over_first`, when it was done)."""
+
+    def __init__(self, proc, path, restore=None):
+        self.proc, self.path, self.restore = proc, path, restore
+
+    def stop(self):
+        """Stop the server (SIGTERM: it kills the forks still running and removes its socket) and wait."""
+        os.environ.pop(SOCKET_ENV, None)
+        if self.restore is not None:
+            self.restore()
+            self.restore = None
+        if self.proc.poll() is None:
+            self.proc.terminate()
+        try:
+            self.proc.wait(timeout=10)
+        except Exception:
+            self.proc.kill()
+            self.proc.wait()
+        # the server has ended: what it did not remove itself (stopped before it listened, or killed) goes
+        for leftover in (self.path, self.path + ".new"):
+            with contextlib.suppress(OSError):
+                os.unlink(leftover)
+        with contextlib.suppress(OSError):
+            os.rmdir(os.path.dirname(self.path))
+
+
+PREFIX = "grainbreak-jobs-"
+#: how old an empty socket folder must be to count as left behind (s)
+STALE_S = 3600
+
+
+def remove_dead_sockets(folder=None) -> list[str]:
+    """Remove the socket folders that killed runs left in the temporary directory: those of this user
+    whose socket is there and refuses a connection (its server is gone: a live one listens before its
+    socket appears), and the empty ones older than STALE_S (a server killed while importing, which
+    takes seconds).  A newer folder without its socket (a server still importing) is left alone."""
+    import glob
+
+    base = folder or tempfile.gettempdir()
+    removed = []
+    for empty in glob.glob(os.path.join(base, PREFIX + "*")):
+        with contextlib.suppress(OSError):
+            st = os.stat(empty)
+            if st.st_uid == os.getuid() and time.time() - st.st_mtime > STALE_S and not os.listdir(empty):
+                os.rmdir(empty)
+                removed.append(empty)
+    for path in glob.glob(os.path.join(base, PREFIX + "*", "socket")):
+        try:
+            if os.stat(path).st_uid != os.getuid():
+                continue
+            probe = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            try:
+                probe.connect(path)
+                continue  # a live server
+            except ConnectionRefusedError:
+                pass
+            finally:
+                probe.close()
+            os.unlink(path)
+            os.rmdir(os.path.dirname(path))
+            removed.append(os.path.dirname(path))
+        except OSError:
+            continue
+    return removed
+
+
+#: how long a server started early (start_early) waits for its first job before it ends by itself (s): the
+#: Snakemake that started it never ran its onstart (a dry run, --no-hooks, an API caller that goes on)
+UNADOPTED_S = 60
+
+
+def _supported() -> bool:
+    return (os.environ.get(SWITCH_ENV) != "0" and not os.environ.get(ALLOCATION_ENV)
+            and hasattr(socket, "send_fds") and hasattr(os, "fork"))
+
+
+def _spawn(src, unadopted_after=0):
+    """A server process and its socket's path (not yet in SOCKET_ENV), or None."""
+    import subprocess
+
+    remove_dead_sockets()
+    try:
+        path = os.path.join(tempfile.mkdtemp(prefix=PREFIX), "socket")
+    except OSError as exc:
+        line(f"no temporary folder for its socket ({exc.strerror or exc}); the jobs run in their own processes")
+        return None
+    if len(os.fsencode(path)) + len(".new") >= MAX_SOCKET_PATH:  # too long for a Unix socket's address
+        os.rmdir(os.path.dirname(path))
+        line(f"the temporary folder's path is too long for a socket ({path}); the jobs run in their own processes")
+        return None
+    code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
+            f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()}, {unadopted_after!r})")
+    return subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL), path
+
+
+def start_early(src) -> Handle | None:
+    """Start a job server while Snakemake reads the workflow (workflow/rules/derivation.smk calls this when
+    the derivation artefact is missing: a cold build), so that it has imported what the first jobs need
+    by the time they start.  It is not the run's server yet: no job is sent to it (SOCKET_ENV is not
+    set) until `start_server` adopts it in onstart, which stops it instead when the run does not qualify.
+    A Snakemake that never reaches onstart (a dry run, --no-hooks, an error) leaves it: it ends when
+    Snakemake ends, or after UNADOPTED_S seconds without a job."""
+    if not _supported():
+        return None
+    spawned = _spawn(src, UNADOPTED_S)
+    return None if spawned is None else Handle(*spawned)
+
+
+def start_server(workflow, src, early=None) -> Handle | None:
+    """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used;
+    `early`, a server from start_early, is adopted when the run qualifies and stopped when not."""
+    if not (_supported() and getattr(workflow, "local_exec", False)
+            # --use-conda, --use-apptainer, --use-envmodules: each job runs in the software stack its
+            # rule names, not in a fork of this interpreter
+            and not getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None)
+            and _needrun(workflow) >= MIN_JOBS):
+        if early is not None:
+            early.stop()
+        return None
+    alive = early is not None and early.proc.poll() is None
+    spawned = (early.proc, early.path) if alive else _spawn(src)
+    if spawned is None:
+        return None
+    os.environ[SOCKET_ENV] = spawned[1]
+    return Handle(*spawned, hand_over_first(src))
+
+
+def _needrun(workflow) -> int:
+    try:
+        return sum(1 for _ in workflow.dag.needrun_jobs())
+    except Exception:
+        return 0
