@@ -240,8 +240,10 @@ def test_a_job_that_comes_while_the_server_imports_waits_for_its_first_modules(t
         early = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
         waited = time.monotonic() - t0
         assert early.returncode == 0, early.stderr
-        assert json.loads(early.stdout)["forked"] is True and json.loads(early.stdout)["first"] is True
+        got = json.loads(early.stdout)
+        assert got["forked"] is True and got["first"] is True
         assert waited > 0.3  # it came during slow_first's second and waited for it
+        assert got["later"] is False  # forked as soon as the first modules were there, not after the rest
         assert _wait(lambda: json.loads(subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
                                                        env=env, timeout=60).stdout)["later"], timeout=30)
     finally:
