@@ -139,8 +139,10 @@ def remove_dead_sockets(folder=None) -> list[str]:
 
 
 #: how long a server started early (start_early) waits for its first job before it ends by itself (s): the
-#: Snakemake that started it never ran its onstart (a dry run, --no-hooks, an API caller that goes on)
-UNADOPTED_S = 60
+#: Snakemake that started it never ran its onstart and lives on (an API caller's dry run; a Snakemake that
+#: ends takes its server with it at once).  Long, since an adopted server that ended so would leave the
+#: rest of the run's jobs to their own processes: a cold build's first job, `derive`, comes at once
+UNADOPTED_S = 600
 
 
 def _supported() -> bool:
