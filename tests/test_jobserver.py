@@ -260,7 +260,7 @@ def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_oth
     monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
     none = SimpleNamespace(deployment_method=frozenset())
-    early = serverhooks.start_early(str(SRC))
+    early = serverhooks.start_early(str(SRC), argv=[])
     assert early is not None and jobserver.SOCKET_ENV not in os.environ
     handle = serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30), deployment_settings=none),
                                      str(SRC), early=early)
@@ -272,7 +272,7 @@ def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_oth
     assert handle.proc.returncode == 0 and not os.path.exists(os.path.dirname(handle.path))
     for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(jobserver.MIN_JOBS - 1), deployment_settings=none),
                      SimpleNamespace(local_exec=False, dag=_Dag(30), deployment_settings=none)):
-        early = serverhooks.start_early(str(SRC))
+        early = serverhooks.start_early(str(SRC), argv=[])
         assert serverhooks.start_server(workflow, str(SRC), early=early) is None
         assert early.proc.returncode is not None and jobserver.SOCKET_ENV not in os.environ
         assert _wait(lambda: not os.path.exists(os.path.dirname(early.path)))
@@ -294,7 +294,7 @@ def test_a_server_ends_with_the_snakemake_that_started_it_even_killed(tmp_path):
     """The server asks the kernel for SIGTERM when its parent dies (PR_SET_PDEATHSIG; its loop also checks
     its parent): a Snakemake killed with SIGKILL leaves no server and no socket."""
     code = (f"import os, sys, time; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core import serverhooks; "
-            "h = serverhooks.start_early(sys.argv[1]); print(h.proc.pid, h.path, flush=True); time.sleep(60)")
+            "h = serverhooks.start_early(sys.argv[1], argv=[]); print(h.proc.pid, h.path, flush=True); time.sleep(60)")
     env = {k: v for k, v in os.environ.items() if k not in (jobserver.SWITCH_ENV, jobserver.ALLOCATION_ENV)}
     parent = subprocess.Popen([sys.executable, "-c", code, str(SRC)], stdout=subprocess.PIPE, text=True,
                               env={**env, "TMPDIR": str(tmp_path)})
@@ -306,9 +306,19 @@ def test_a_server_ends_with_the_snakemake_that_started_it_even_killed(tmp_path):
     assert _wait(lambda: not os.path.exists(os.path.dirname(path)))
 
 
+@pytest.mark.parametrize("argv, none", [
+    (["-j2"], False), (["-j2", "results/figures/fig6.pdf"], False), (["--cores", "2", "-p", "-F"], False),
+    (["--config", "n=1"], False), (["-j2", "-n"], True), (["-np"], True), (["-pn", "-j2"], True),
+    (["--dry-run"], True), (["--dryrun"], True), (["--lint"], True), (["--dag"], True), (["--rulegraph"], True),
+    (["--summary"], True), (["--report=r.html"], True), (["--unlock"], True), (["--no-hooks"], True),
+])
+def test_no_early_server_for_a_command_that_runs_no_job(argv, none):
+    assert serverhooks.runs_no_jobs(argv) is none
+
+
 def test_a_dry_run_of_a_cold_build_leaves_no_server_behind(tmp_path):
-    """A fresh copy (no derivation artefact) starts a server while the workflow is read; a dry run never
-    reaches onstart, and its server ends with it: no process, no socket folder."""
+    """A fresh copy (no derivation artefact) would start a server while the workflow is read; a dry run
+    starts none (its -n is seen), and one it did start would end with it: no process, no socket folder."""
     from repo_copy import copy_repo, snakemake
 
     work = copy_repo(tmp_path / "repo")

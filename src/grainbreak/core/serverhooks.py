@@ -19,8 +19,8 @@ import time
 
 from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
 
-__all__ = ["Handle", "start_early", "start_server", "remove_dead_sockets", "hand_over_first", "first_line",
-           "MAX_SOCKET_PATH", "PREFIX", "STALE_S", "UNADOPTED_S"]
+__all__ = ["Handle", "start_early", "start_server", "runs_no_jobs", "remove_dead_sockets", "hand_over_first",
+           "first_line", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX", "STALE_S", "UNADOPTED_S"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -169,14 +169,39 @@ def _spawn(src, unadopted_after=0):
     return subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL), path
 
 
-def start_early(src) -> Handle | None:
+#: Snakemake's options after which it runs no job (a dry run, a listing, a graph, a report, ...): no
+#: early server for them.  Only a guess made before Snakemake has decided: one missed costs a server
+#: that ends with the command, one too many a cold build whose server starts in onstart, as without
+NO_JOBS_OPTIONS = frozenset({
+    "-n", "--dry-run", "--dryrun", "--lint", "--dag", "--rulegraph", "--filegraph", "--d3dag", "--summary",
+    "-S", "--detailed-summary", "-D", "--list-rules", "--list", "-l", "--list-target-rules", "--lt",
+    "--list-changes", "--lc", "--report", "--unlock", "--cleanup-metadata", "--cm", "--touch", "-t",
+    "--delete-all-output", "--delete-temp-output", "--archive", "--containerize", "--export-cwl",
+    "--print-compilation", "--generate-unit-tests", "--conda-create-envs-only", "--cleanup-shadow",
+    "--version", "-v", "--help", "-h", "--no-hooks"})
+
+
+def runs_no_jobs(argv) -> bool:
+    """True if Snakemake's command line `argv` (its arguments) names an option after which no job runs,
+    alone or in a cluster of short flags (`-np`)."""
+    for arg in argv:
+        name = arg.split("=", 1)[0]
+        if name in NO_JOBS_OPTIONS:
+            return True
+        if arg.startswith("-") and not arg.startswith("--") and arg[1:].isalpha() and "n" in arg[1:]:
+            return True
+    return False
+
+
+def start_early(src, argv=None) -> Handle | None:
     """Start a job server while Snakemake reads the workflow (workflow/rules/derivation.smk calls this when
     the derivation artefact is missing: a cold build), so that it has imported what the first jobs need
     by the time they start.  It is not the run's server yet: no job is sent to it (SOCKET_ENV is not
     set) until `start_server` adopts it in onstart, which stops it instead when the run does not qualify.
-    A Snakemake that never reaches onstart (a dry run, --no-hooks, an error) leaves it: it ends when
+    Not when the command line says no job will run (`runs_no_jobs`; argv: sys.argv[1:] by default).  A
+    Snakemake that never reaches onstart (a dry run not seen as one, an error) leaves it: it ends when
     Snakemake ends, or after UNADOPTED_S seconds without a job."""
-    if not _supported():
+    if not _supported() or runs_no_jobs(sys.argv[1:] if argv is None else argv):
         return None
     spawned = _spawn(src, UNADOPTED_S)
     return None if spawned is None else Handle(*spawned)
