@@ -270,6 +270,17 @@ def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_oth
     finally:
         handle.stop()
     assert handle.proc.returncode == 0 and not os.path.exists(os.path.dirname(handle.path))
+    # one that has ended (killed) is not adopted: what it left is removed and another server starts
+    early = serverhooks.start_early(str(SRC), argv=[])
+    early.proc.kill()
+    early.proc.wait(timeout=10)
+    handle = serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30), deployment_settings=none),
+                                      str(SRC), early=early)
+    try:
+        assert handle.proc is not early.proc and os.environ[jobserver.SOCKET_ENV] == handle.path != early.path
+        assert not os.path.exists(os.path.dirname(early.path))
+    finally:
+        handle.stop()
     for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(jobserver.MIN_JOBS - 1), deployment_settings=none),
                      SimpleNamespace(local_exec=False, dag=_Dag(30), deployment_settings=none)):
         early = serverhooks.start_early(str(SRC), argv=[])

@@ -218,8 +218,10 @@ def start_server(workflow, src, early=None) -> Handle | None:
         if early is not None:
             early.stop()
         return None
-    alive = early is not None and early.proc.poll() is None
-    spawned = (early.proc, early.path) if alive else _spawn(src)
+    if early is not None and early.proc.poll() is not None:  # it has ended: what it left goes, another starts
+        early.stop()
+        early = None
+    spawned = (early.proc, early.path) if early is not None else _spawn(src)
     if spawned is None:
         return None
     os.environ[SOCKET_ENV] = spawned[1]
