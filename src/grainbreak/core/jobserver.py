@@ -16,7 +16,7 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     `onstart` adopts it, or stops it when the run is not one for a server; one that no onstart adopts
     (a dry run) ends with its Snakemake, or after UNADOPTED_S seconds without a job.
   * The server listens on a Unix socket in a fresh private directory at once, imports the first
-    PRELOAD_FIRST modules of PRELOAD (what the first jobs of a cold build import), and then forks the
+    modules of PRELOAD, FIRST_IMPORTS (what the first jobs of a cold build import), and then forks the
     jobs that have connected meanwhile (they wait) and every later one; the rest of PRELOAD it imports
     between jobs, one module at a time, while no job waits.  PRELOAD is third-party libraries only: no
     module of grainbreak but this one's package, which every job imports anyway, so a job's trace of the
@@ -72,7 +72,7 @@ import struct
 import sys
 import time
 
-__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "PRELOAD", "PRELOAD_FIRST", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
+__all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "FIRST_IMPORTS", "PRELOAD", "PRELOAD_FIRST", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
            "ONE_THREAD", "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
@@ -81,20 +81,25 @@ SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
 SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
 #: set inside a SLURM allocation, where every job runs in its own process (and no server is started)
 ALLOCATION_ENV = "SLURM_JOB_ID"
-#: what the server imports before it listens: the libraries most jobs import
-PRELOAD = ("numpy", "yaml", "sympy", "snakemake.iocontainers", "snakemake.logging", "matplotlib", "matplotlib.pyplot",
-           "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
-           # what sympy imports on first use: simplify() looks for units (and so imports sympy.physics),
-           # Add.flatten for tensor expressions: 0.1-0.2 s of CPU in each job that simplifies
-           "sympy.physics.units", "sympy.tensor.tensor")
-#: how many of PRELOAD the server imports before it takes its first job: what the first jobs of a cold
-#: build import (`derive` and `printed_closed_form`: numpy, yaml, sympy; Snakemake's preamble).  The
-#: rest it imports between jobs, one module at a time, while no job waits (grainbreak.core.forkserver)
-PRELOAD_FIRST = 5
+#: what the first jobs of a cold build import (`derive` and `printed_closed_form`: numpy, yaml, sympy;
+#: Snakemake's preamble): the server imports these before it forks its first job
+FIRST_IMPORTS = ("numpy", "yaml", "sympy", "snakemake.iocontainers", "snakemake.logging")
+#: what the server imports: the libraries most jobs import, FIRST_IMPORTS first; the rest it imports
+#: between jobs, one module at a time, while no job waits (grainbreak.core.forkserver)
+PRELOAD = FIRST_IMPORTS + ("matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",
+                           "matplotlib.backends.backend_pdf",
+                           # what sympy imports on first use: simplify() looks for units (and so imports
+                           # sympy.physics), Add.flatten for tensor expressions: 0.1-0.2 s of CPU in each
+                           # job that simplifies
+                           "sympy.physics.units", "sympy.tensor.tensor")
+#: how many of PRELOAD come before the first job
+PRELOAD_FIRST = len(FIRST_IMPORTS)
 #: the fewest jobs of a run (Snakemake's count, its target rule `all` included) for which a server is
-#: started: its imports cost about 1.5-2.5 s of CPU once, and the first jobs of a run start before it is
-#: ready.  Measured on this 2-core machine (alternating runs with and without it, README "Build speed"):
-#: 4, 6 and 7 jobs ran 0-2.3 s slower with it, 10 about as fast, 25 and 29 2-6 s faster.
+#: started: its imports cost about 1.5-2.5 s of CPU once.  Measured on this 2-core machine (alternating
+#: runs with and without it, README "Build speed"): 4, 6 and 7 jobs ran 0-2.3 s slower with it, 10 about
+#: as fast, 25 and 29 2-6 s faster.  That was before the server listened ahead of its imports, when the
+#: first jobs of a run started before it was ready and imported for themselves (now they wait for
+#: FIRST_IMPORTS); not measured again since.
 MIN_JOBS = 10
 #: the name of the server's record, and the folder of a GRAINBREAK_TRACE directory it is written to
 #: (one file per server, named by its pid; the jobs' records are the directory's own *.json)

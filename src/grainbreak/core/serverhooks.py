@@ -105,9 +105,9 @@ STALE_S = 3600
 
 def remove_dead_sockets(folder=None) -> list[str]:
     """Remove the socket folders that killed runs left in the temporary directory: those of this user
-    whose socket is there and refuses a connection (its server is gone: a live one listens before its
-    socket appears), and the empty ones older than STALE_S (a server killed while importing, which
-    takes seconds).  A newer folder without its socket (a server still importing) is left alone."""
+    whose socket is there and refuses a connection (its server is gone: a live one, importing or not,
+    listens before its socket appears), and the empty ones older than STALE_S (a server killed before it
+    listened).  A newer folder without its socket (a server still starting) is left alone."""
     import glob
 
     base = folder or tempfile.gettempdir()
