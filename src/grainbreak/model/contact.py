@@ -1,7 +1,11 @@
 """Contact kinematics (19)-(22), contact laws (13)-(18) and the breakage criteria.
 
 All functions are plain arithmetic, so they take floats, numpy arrays or sympy symbols alike: the
-sympy derivation and the numerical code use the very same lines.
+sympy derivation and the numerical code use the very same lines.  The caps (lateral_force,
+capped_shear, capped_moment) are numeric only; given floats (the incremental solver calls them once
+per contact and Newton iteration) they take the scalar path, which returns what numpy's minimum,
+maximum and clip return for the same floats, bit for bit, signed zeros, infinities and NaN included
+(tests/test_contact_laws.py), without numpy's per-call overhead for a scalar.
 
 Signs: the relative normal displacement (20) is positive in *separation* (n points from b towards
 the contact, i.e. towards a), so a normal force F^n = k (du)^n is positive in tension and negative
@@ -52,21 +56,51 @@ def lateral_compression(du_n):
     return -du_n
 
 
+# np.float64 is a float too: the scalar paths below take Python floats and numpy's float64 alike
+def _minimum(a, b):
+    """np.minimum(a, b): a NaN a or b is returned; of two equal values (+-0), b."""
+    if isinstance(a, float) and isinstance(b, float):
+        return a if (a < b or a != a) else b
+    return np.minimum(a, b)
+
+
+def _maximum(a, b):
+    """np.maximum(a, b): a NaN a or b is returned; of two equal values (+-0), b."""
+    if isinstance(a, float) and isinstance(b, float):
+        return a if (a > b or a != a) else b
+    return np.maximum(a, b)
+
+
+def _clip(x, lo, hi):
+    """np.clip(x, lo, hi) on scalars: a NaN lo, else a NaN hi, else a NaN x is returned; x is kept where it
+    equals a bound."""
+    if isinstance(x, float) and isinstance(lo, float) and isinstance(hi, float):
+        if lo != lo:
+            return lo
+        if hi != hi:
+            return hi
+        if x != x:
+            return x
+        t = lo if lo > x else x
+        return hi if hi < t else t
+    return np.clip(x, lo, hi)
+
+
 def lateral_force(du_L, kL, cap):
     """(18): F^L = kL (du)^L below the cap R mu^L sigma^L, the cap above (numeric use)."""
-    return np.minimum(kL * du_L, cap)
+    return _minimum(kL * du_L, cap)
 
 
 def capped_shear(Fs_trial, Fn, mu_s):
     """(15) with the sign made explicit: |F^s| <= mu^s * max(-F^n, 0) (friction needs compression)."""
-    limit = mu_s * np.maximum(-Fn, 0.0)
-    return np.clip(Fs_trial, -limit, limit)
+    limit = mu_s * _maximum(-Fn, 0.0)
+    return _clip(Fs_trial, -limit, limit)
 
 
 def capped_moment(M_trial, Fn, mu_m, R):
     """(17) with the sign made explicit: |M| <= mu^m R max(-F^n, 0)."""
-    limit = mu_m * R * np.maximum(-Fn, 0.0)
-    return np.clip(M_trial, -limit, limit)
+    limit = mu_m * R * _maximum(-Fn, 0.0)
+    return _clip(M_trial, -limit, limit)
 
 
 def criteria_met(Fn, Fs, M, C_N, C_S, M_C):

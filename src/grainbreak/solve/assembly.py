@@ -49,63 +49,61 @@ class Assembly:
         self.BT = kin.BT
         self.nq = kin.nq
         self.step = 0
+        # (kind, broken) -> the (normal, shear, moment) stiffnesses of STIFFNESS, read from p once
+        self._k = {(kind, br): tuple(None if k is None else p[k] for k in STIFFNESS[(kind, stage(br))])
+                   for kind, br in {(c.kind, br) for c in CONTACTS for br in (False, True)}}
 
     # --- contact laws ---------------------------------------------------------------------------
-    def law(self, i, g, sp0, wp0, broken):
-        """Forces, tangent d f / d g, stick-predictor tangent, updated history and flags of contact i at
-        relative displacement g."""
+    def law(self, i, g, sp0, wp0, broken, D, D_el):
+        """Forces (F^n, F^s, M), updated history (s^p, w^p) and flags (sliding, rolling, open,
+        capped_lateral) of contact i at relative displacement g; the tangent d f / d g is written into
+        D and the stick-predictor tangent into D_el (3 x 3, zero on entry: rows of the assembly's)."""
         p, c = self.p, CONTACTS[i]
         R = p["R"]
         du_n, du_s, dw = g
-        D = np.zeros((3, 3))
-        flags = dict(sliding=False, rolling=False, open=False, capped_lateral=False)
         if c.kind == "lateral":
             comp = cl.lateral_compression(du_n)
             cap = R * p["muL_sigmaL"]
             mode = lateral_mode(du_n, p["kL"], cap)
-            if mode != "open":
-                FL = float(cl.lateral_force(comp, p["kL"], cap))
-                capped = mode == "cap"
-                D[0, 0] = 0.0 if capped else p["kL"]   # dFn/d du_n = -dF^L/dcomp * dcomp/d du_n
-                flags["capped_lateral"] = bool(capped and comp > 0)
-            else:
-                FL = 0.0
-                flags["open"] = True
-            D_el = D.copy()
-            if mode != "open":
-                D_el[0, 0] = p["kL"]
-            return np.array([-FL, 0.0, 0.0]), D, D_el, sp0, wp0, flags
-        kn_, ks_, km_ = (p[k] for k in STIFFNESS[(c.kind, stage(broken))])
+            if mode == "open":
+                return (-0.0, 0.0, 0.0), sp0, wp0, (False, False, True, False)
+            FL = float(cl.lateral_force(comp, p["kL"], cap))
+            capped = mode == "cap"
+            D[0, 0] = 0.0 if capped else p["kL"]   # dFn/d du_n = -dF^L/dcomp * dcomp/d du_n
+            D_el[0, 0] = p["kL"]
+            return (-FL, 0.0, 0.0), sp0, wp0, (False, False, False, bool(capped and comp > 0))
+        kn_, ks_, km_ = self._k[(c.kind, broken)]
         if not frictional(c.kind, broken):  # intact bond: linear springs (13), (16)
             Fn, Fs, M = cl.spring_forces(du_n, du_s, dw, kn_, ks_, km_, R)
-            D[0, 0], D[1, 1], D[2, 2] = kn_, ks_, km_ * R**2
-            return np.array([Fn, Fs, M], dtype=float), D, D.copy(), sp0, wp0, flags
+            D[0, 0] = D_el[0, 0] = kn_
+            D[1, 1] = D_el[1, 1] = ks_
+            D[2, 2] = D_el[2, 2] = km_ * R**2
+            return (Fn, Fs, M), sp0, wp0, (False, False, False, False)
         # frictional contact: (14), (15), (17)
         kr = km_ * R**2
         tr = frictional_trial(kn_, ks_, kr, g, sp0, wp0, p["mu_s"], p["mu_m"], R,
                               c.kind == "bond" and self.broken_tension == "none")
         Fn, dFn = tr.Fn, tr.dFn
-        flags["open"] = tr.open
         dlim = -dFn if -Fn > 0 else 0.0      # d max(-Fn, 0) / d du_n
         D[0, 0] = dFn
         Fs = float(cl.capped_shear(tr.Fs_tr, Fn, p["mu_s"]))
-        if tr.s:
-            flags["sliding"] = True
+        sliding, rolling = bool(tr.s), bool(tr.m)
+        if sliding:
             D[1, 0] = tr.s * p["mu_s"] * dlim
         else:
             D[1, 1] = ks_
         M = float(cl.capped_moment(tr.M_tr, Fn, p["mu_m"], R))
-        if tr.m:
-            flags["rolling"] = True
+        if rolling:
             D[2, 0] = tr.m * p["mu_m"] * R * dlim
         else:
             D[2, 2] = kr
         # return mapping: the plastic slip / rotation change only where the cap is active (sticking
         # contacts keep theirs exactly, so no roundoff "slip" is booked as dissipation)
-        sp1 = du_s - Fs / ks_ if flags["sliding"] else sp0
-        wp1 = dw - M / kr if flags["rolling"] else wp0
-        D_el = np.diag([dFn, ks_, kr])  # the stick predictor: fallback when D makes K singular
-        return np.array([Fn, Fs, M]), D, D_el, sp1, wp1, flags
+        sp1 = du_s - Fs / ks_ if sliding else sp0
+        wp1 = dw - M / kr if rolling else wp0
+        # the stick predictor: fallback when D makes K singular
+        D_el[0, 0], D_el[1, 1], D_el[2, 2] = dFn, ks_, kr
+        return (Fn, Fs, M), sp1, wp1, (sliding, rolling, tr.open, False)
 
     def energy(self, st):
         """Stored energy of state st: potential of the current elastic parts of every contact."""
@@ -138,11 +136,10 @@ class Assembly:
         Dt = np.zeros((NC, 3, 3))
         De = np.zeros((NC, 3, 3))
         sp, wp = base.sp.copy(), base.wp.copy()
-        flags = {k: np.zeros(NC, bool) for k in ("sliding", "rolling", "open", "capped_lateral")}
+        fl = np.zeros((4, NC), bool)  # sliding, rolling, open, capped_lateral
         for i in range(NC):
-            f[i], Dt[i], De[i], sp[i], wp[i], fl = self.law(i, g[i], base.sp[i], base.wp[i], broken)
-            for k, v in fl.items():
-                flags[k][i] = v
+            f[i], sp[i], wp[i], fl[:, i] = self.law(i, g[i], sp[i], wp[i], broken, Dt[i], De[i])
+        flags = dict(zip(("sliding", "rolling", "open", "capped_lateral"), fl))
         r = np.einsum("cij,ci->j", self.B, f)
         K = np.einsum("cki,ckl,clj->ij", self.B, Dt, self.B)
         K_el = np.einsum("cki,ckl,clj->ij", self.B, De, self.B)
