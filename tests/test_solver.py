@@ -341,3 +341,41 @@ def test_to_dict_is_json(cfg):
     assert d["breakage"]["criterion"] == "shear" and d["breakage"]["contact"] == "4-3"
     assert math.isclose(d["breakage"]["Delta_b"], c.breakage["Delta_b"])
     assert d["q_names"] == ["ux2", "uy2", "ux3", "uy3"]
+
+
+# --- the work of Newton: each point evaluated once ----------------------------------------------------
+
+@pytest.mark.parametrize("rotations", ["locked", "free"])
+def test_newton_evaluates_each_iterate_once(cfg, mod, monkeypatch, rotations):
+    """The line search's accepted trial is the next iterate (grainbreak.solve.newton.equilibrate): its
+    evaluation is used, not made again.  So within one solve of Newton no unknowns are evaluated twice
+    at the same Delta and base state, and every state returned is the evaluation at its own unknowns."""
+    from grainbreak.solve.assembly import Assembly
+
+    seen, repeats = {}, []
+    evaluate = Assembly.evaluate
+
+    def recording(self, q, Delta, base, broken):
+        key = (q.tobytes(), float(Delta), id(base), bool(broken))
+        if key in seen.setdefault(newton_call[0], set()):
+            repeats.append(key)
+        seen[newton_call[0]].add(key)
+        return evaluate(self, q, Delta, base, broken)
+
+    newton_call, iterations = [0], []
+    equilibrate = newton.equilibrate
+
+    def counting(asm, base, Delta, guess, broken):
+        newton_call[0] += 1
+        st = equilibrate(asm, base, Delta, guess, broken)
+        iterations.append(st.iterations)
+        again = evaluate(asm, st.q, Delta, base, broken)[0]
+        assert again.f.tobytes() == st.f.tobytes() and again.residual == st.residual
+        return st
+
+    monkeypatch.setattr(Assembly, "evaluate", recording)
+    monkeypatch.setattr(newton, "equilibrate", counting)
+    p = pset(cfg, "fig7_beta0.6")   # slides, opens and rolls: Newton takes several iterations
+    run(p, dmax=3 * closed(mod, p).Delta_b, steps=40, rotations=rotations)
+    assert newton_call[0] > 40 and sum(iterations) >= 3  # the line search was used
+    assert not repeats

@@ -53,8 +53,10 @@ def equilibrate(asm, base, Delta, guess, broken):
     q = guess.copy()
     best = None
     nonmono = 0
+    ahead = None  # the evaluation at the new q, when the line search has just made it
     for it in range(MAXIT + 1):
-        st, r, K, K_el = asm.evaluate(q, Delta, base, broken)
+        st, r, K, K_el = ahead if ahead is not None else asm.evaluate(q, Delta, base, broken)
+        ahead = None
         cond = np.linalg.cond(K)
         st.cond = float(cond) if math.isfinite(cond) else float("inf")
         st.iterations = it
@@ -91,9 +93,11 @@ def equilibrate(asm, base, Delta, guess, broken):
                 continue
             lam = 1.0
             for _ in range(12):
-                r_t = asm.evaluate(q + lam * dq, Delta, base, broken)[1]
-                if np.max(np.abs(r_t)) < merit * (1 - 1e-4 * lam):
-                    step = lam * dq
+                trial = asm.evaluate(q + lam * dq, Delta, base, broken)
+                if np.max(np.abs(trial[1])) < merit * (1 - 1e-4 * lam):
+                    # q + step below is this very array (q + lam * dq): its evaluation is the next
+                    # iteration's, made once
+                    step, ahead = lam * dq, trial
                     break
                 lam *= 0.5
             if step is not None:
