@@ -91,6 +91,20 @@ def _run_job(request, fds, close):
         os._exit(code)
 
 
+def _mathtext_parser():
+    """matplotlib builds its mathtext grammar (pyparsing) on a process's first math text -- the first
+    tick label of a log axis, 10^k -- and keeps it for the process (MathTextParser._parser): 0.05-0.15 s
+    of CPU in each job that draws one (forks measured beside a server that had built it and one that had
+    not). Built here once, the forks start with it."""
+    from matplotlib.mathtext import MathTextParser
+
+    MathTextParser("path").parse("$x$")
+
+
+#: what the server does right after importing a module of PRELOAD, so that its forks start with it done
+WARM_UPS = {"matplotlib.mathtext": _mathtext_parser}
+
+
 class Server:
     """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
     a fork (the loop forks between its own steps)."""
@@ -109,6 +123,8 @@ class Server:
         for name in names:
             try:
                 importlib.import_module(name)
+                if name in WARM_UPS:
+                    WARM_UPS[name]()
             except Exception as exc:  # a library missing here is imported by the job that needs it
                 line(f"could not preload {name}: {exc}")
         # what is loaded now is left out of the forks' garbage collections (and so is not copied into

@@ -88,6 +88,8 @@ FIRST_IMPORTS = ("numpy", "yaml", "sympy", "snakemake.iocontainers", "snakemake.
 #: between jobs, one module at a time, while no job waits (grainbreak.core.forkserver)
 PRELOAD = FIRST_IMPORTS + ("matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",
                            "matplotlib.backends.backend_pdf",
+                           # and its mathtext parser built (grainbreak.core.forkserver.WARM_UPS)
+                           "matplotlib.mathtext",
                            # what sympy imports on first use: simplify() looks for units (and so imports
                            # sympy.physics), Add.flatten for tensor expressions: 0.1-0.2 s of CPU in each
                            # job that simplifies
