@@ -11,6 +11,9 @@ import pytest
 
 from grainbreak.model import contact as cl
 
+# the edge values overflow and multiply 0 by infinity on purpose: numpy's warnings about it are not news
+pytestmark = pytest.mark.filterwarnings("ignore::RuntimeWarning")
+
 VALUES = [0.0, -0.0, 1.0, -1.0, 2.5, -2.5, 3e-7, math.inf, -math.inf, math.nan, -math.nan, 1e-300, -1e-300, 5e-324,
           -5e-324, 1.7976931348623157e308]
 
