@@ -93,7 +93,7 @@ def _run_job(request, fds, close):
 
 def _mathtext_parser():
     """matplotlib builds its mathtext grammar (pyparsing) on a process's first math text -- the first
-    tick label of a log axis, 10^k -- and keeps it for the process (MathTextParser._parser): 0.05-0.15 s
+    tick label of a log axis, 10^k -- and keeps it for the process (MathTextParser._parser): 0.1-0.15 s
     of CPU in each job that draws one (forks measured beside a server that had built it and one that had
     not). Built here once, the forks start with it."""
     from matplotlib.mathtext import MathTextParser

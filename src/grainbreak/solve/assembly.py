@@ -119,7 +119,7 @@ class Assembly:
                 else:
                     E += cap**2 / (2 * kL) + cap * (comp - cap / kL)
                 continue
-            kn_, ks_, km_ = (p[k] for k in STIFFNESS[(c.kind, stage(st.broken))])
+            kn_, ks_, km_ = self._k[(c.kind, st.broken)]
             if not frictional(c.kind, st.broken):
                 E += cl.spring_energy(du_n, du_s, dw, kn_, ks_, km_, R)
             else:
