@@ -378,6 +378,52 @@ def test_the_wrapped_writer_puts_the_hand_over_first_for_a_one_thread_job_only_a
     assert written() == before  # undone
 
 
+def test_a_forked_jobs_benchmark_samples_at_snakemakes_long_interval_and_no_other_job_does(tmp_path):
+    """The sampler of a job whose script got the hand-over line (its process runs that script, in the
+    thread that wrote it) is on Snakemake's long interval from its first sample; a job of two threads, a
+    process that runs another script, a sampler made in another thread, and every job once the wrap is
+    undone keep the short one."""
+    import io
+    import threading
+
+    from snakemake.benchmark import BenchmarkRecord, BenchmarkTimer
+    from snakemake.script import PythonScript
+
+    class Fd(io.BytesIO):
+        name = ""
+
+    def job(threads, runs_it=True, elsewhere=False):
+        fd = Fd()
+        fd.name = str(tmp_path / f"tmp{threads}{runs_it}{elsewhere}.rule.py")
+        PythonScript.write_script(_Script(threads), "#preamble\n", fd)
+        proc = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)",
+                                 fd.name if runs_it else str(tmp_path / "another.py")])
+        timers = []
+        try:
+            make = lambda: timers.append(BenchmarkTimer(proc.pid, BenchmarkRecord()))  # noqa: E731
+            if elsewhere:
+                t = threading.Thread(target=make)
+                t.start()
+                t.join()
+            else:
+                make()
+        finally:
+            proc.kill()
+            proc.wait()
+        timer = timers[0]
+        return "long" if timer._times_called + 1 > timer._interval else "short"  # as start() then schedules
+
+    assert job(1) == "short"  # Snakemake's own sampler
+    restore = serverhooks.hand_over_first(str(SRC))
+    assert restore is not None
+    try:
+        seen = (job(1), job(2), job(1, runs_it=False), job(1, elsewhere=True), job(1))
+    finally:
+        restore()
+    assert seen == ("long", "short", "short", "short", "long")
+    assert job(1) == "short"  # undone
+
+
 def test_the_first_line_hands_the_job_over_before_the_preamble_and_leaves_sys_path_as_it_was(tmp_path, server):
     """The waiting process runs only the line; the fork runs the line again (doing nothing), then the
     preamble and the script, with the sys.path the preamble would have seen in a process of its own."""

@@ -12,8 +12,8 @@ Each repeat takes a fresh copy (the files git knows, no results/, no .snakemake/
     which are listed; a forked job's CPU time is the fork's and that of the process that handed it
     over, without them) and that of the whole
     process tree (Snakemake and the server included).  Each rule's Snakemake benchmark: file
-    (results/benchmarks/rules/) has its sampled figures too (of the waiting process alone, for a
-    forked job);
+    (results/benchmarks/rules/) has its sampled figures too (of the waiting process alone, at its
+    start, for a forked job: grainbreak.core.serverhooks.sparse_benchmark);
   * no-op: `snakemake -j2` with nothing to do (Snakemake's start-up is most of it, and it imports every
     installed executor plugin: the file records which are installed), also with Python's own exit
     (GRAINBREAK_QUICK_EXIT=0: grainbreak.core.quickexit off); and where its time goes, ours

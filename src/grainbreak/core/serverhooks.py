@@ -20,7 +20,7 @@ import time
 from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
 
 __all__ = ["Handle", "start_early", "start_server", "runs_no_jobs", "remove_dead_sockets", "hand_over_first",
-           "first_line", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX", "STALE_S", "UNADOPTED_S"]
+           "first_line", "sparse_benchmark", "SparseBenchmark", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX", "STALE_S", "UNADOPTED_S"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -45,7 +45,9 @@ def hand_over_first(src):
     machine, against 0.02-0.03 s for the line); the fork runs the preamble instead, with Snakemake
     already imported by the server (PRELOAD).  A job of more threads gets no line and runs by itself,
     as before (delegate).  The script's own bytes follow unchanged, and its start() still hands over a
-    job whose line found no server yet."""
+    job whose line found no server yet.
+
+    The job that gets the line is also sampled less by its `benchmark:` (`sparse_benchmark`)."""
     import inspect
 
     try:
@@ -56,18 +58,86 @@ def hand_over_first(src):
     if not callable(original) or list(inspect.signature(original).parameters) != ["self", "preamble", "fd"]:
         return None
     line_text = first_line(src).encode()
+    sparse = sparse_benchmark()
 
     def write_script(self, preamble, fd):
-        if getattr(self, "threads", None) == 1:
+        forked = getattr(self, "threads", None) == 1
+        if forked:
             fd.write(line_text)
+        if sparse is not None:
+            sparse.next_script(getattr(fd, "name", None) if forked else None)
         original(self, preamble, fd)
 
     PythonScript.write_script = write_script
 
     def restore():
         PythonScript.write_script = original
+        if sparse is not None:
+            sparse.restore()
 
     return restore
+
+
+class SparseBenchmark:
+    """What `sparse_benchmark` changed: `next_script(path)` names the script with the hand-over line
+    that this thread has just written (None: one without it), `restore()` undoes the change."""
+
+    def __init__(self, timer, original, local):
+        self._timer, self._original, self._local = timer, original, local
+
+    def next_script(self, path):
+        self._local.script = path
+
+    def restore(self):
+        self._timer.__init__ = self._original
+
+
+def sparse_benchmark() -> SparseBenchmark | None:
+    """Have a forked job's `benchmark:` sample at its start and then at Snakemake's long interval (30 s)
+    instead of every 0.5 s for its first 15 s; None, and nothing changed, when Snakemake's sampler is
+    not the one this knows.
+
+    Snakemake's sampler (snakemake.benchmark.BenchmarkTimer, a thread in Snakemake's own process)
+    observes the process it started and that process's children: for a forked job, the waiting process,
+    whose CPU time and memory say nothing of the job (the fork is the server's child).  Each sample
+    walks /proc (psutil: every process's parent, the observed ones' memory maps): about 5 ms of the
+    workflow's CPU on this machine, beside the jobs; 0.7-0.9 s over a cold build's 29 jobs.  The job's
+    wall time (the file's `s`) is measured apart and does not change.
+
+    Which job: one whose process runs the script with the hand-over line that its thread has just
+    written (`next_script`, from `hand_over_first`: Snakemake writes a job's script and starts its
+    sampler in the same thread; the script's path is in the process's command line)."""
+    import inspect
+    import threading
+
+    try:
+        from snakemake.benchmark import BenchmarkTimer
+    except ImportError:
+        return None
+    original = BenchmarkTimer.__dict__.get("__init__")
+    if not callable(original) or not callable(getattr(BenchmarkTimer, "_schedule", None)) \
+            or list(inspect.signature(original).parameters)[:3] != ["self", "pid", "bench_record"]:
+        return None
+    local = threading.local()
+
+    def __init__(timer, *args, **kwargs):
+        original(timer, *args, **kwargs)
+        script, local.script = getattr(local, "script", None), None
+        if script and _runs(timer, script):
+            # snakemake.benchmark.ScheduledPeriodicTimer: the short interval while _times_called <= _interval
+            timer._times_called = timer._interval + 1
+
+    BenchmarkTimer.__init__ = __init__
+    return SparseBenchmark(BenchmarkTimer, original, local)
+
+
+def _runs(timer, script) -> bool:
+    """Whether the process a sampler observes runs `script` (an argument of its command line names it:
+    the interpreter's, or the shell's command that starts it)."""
+    try:
+        return any(script in arg for arg in timer.main.cmdline())
+    except Exception:  # psutil: the process has gone, or cannot be read
+        return False
 
 
 class Handle:
