@@ -60,6 +60,16 @@ def test_equilibrium_residual_is_the_drop_symbolically(derived):
     assert Ru.subs({S("alpha"): 3, S("k2n"): 2, S("k2s"): 1, S("kL"): 1}) != 0
 
 
+def test_the_residual_is_simplified_as_sympy_does_and_zero_only_when_it_cancels_to_zero():
+    """The shortcut of equilibrium_facts: 0 for a rational function that is identically zero, sympy's
+    simplify for any other."""
+    x, y = S("k1n"), S("k2n")
+    zero = sp.expand(x / (x + y) + y / (x + y) - 1)
+    assert zero != 0 and mechanics._simplified(zero) == 0
+    for e in (sp.expand(x / (x + y) + y / (x + y)), sp.sin(x) ** 2 + sp.cos(x) ** 2 - x, (x**2 - y**2) / (x - y)):
+        assert mechanics._simplified(e) == sp.simplify(e) != 0
+
+
 def test_disc_balance_is_minus_the_energy_gradient(cfg, setup):
     """disc_balance's signs, against a finite difference of the route's stored energy (disc 3, after)."""
     from grainbreak.model.route import contact_displacements, stored_energy

@@ -34,6 +34,12 @@ def _lin(d):
     return {S("u"): d["K1e"] * S("Delta"), S("v"): d["K2e"] * S("Delta")}
 
 
+def _simplified(e):
+    """sympy's simplify of e, or 0 at once when e cancels to 0 (a rational function that is identically
+    zero: simplify returns 0 for it too, after 0.25-0.8 s of CPU in (42)'s equilibrium fact)."""
+    return sp.S.Zero if sp.cancel(e) == 0 else sp.simplify(e)
+
+
 def equilibrium_facts(d):
     """At (42) (u = K1e Delta_b, v = K2e Delta_b) with the post-breakage springs (psi_after of the
     paper's choices): the generalized forces d psi_after / du, d psi_after / dv, and F_b, F_after."""
@@ -42,7 +48,7 @@ def equilibrium_facts(d):
     pa = d["psi_after__paper_38__spring"]
     Rv = sp.diff(pa, v).subs(lin)
     Fb, Fa = sp.diff(d["psi_before"], D).subs(lin), sp.diff(pa, D).subs(lin)
-    return {"Rv_minus_drop": sp.simplify(sp.expand(Rv - (Fb - Fa))),
+    return {"Rv_minus_drop": _simplified(sp.expand(Rv - (Fb - Fa))),
             "Ru": sp.factor(sp.cancel(sp.diff(pa, u).subs(lin) / D)),
             "Ru_sec4": sp.factor(sp.cancel((sp.diff(pa, u).subs(lin) / D).subs(sec4_ratios()))),
             "ratio_sec4": sp.cancel((d["F_after0__paper_38__spring"] / d["k_pre"]).subs(sec4_ratios()))}
