@@ -20,7 +20,8 @@ import time
 from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
 
 __all__ = ["Handle", "start_early", "start_server", "runs_no_jobs", "remove_dead_sockets", "hand_over_first",
-           "first_line", "sparse_benchmark", "SparseBenchmark", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX", "STALE_S", "UNADOPTED_S"]
+           "first_line", "sparse_benchmark", "SparseBenchmark", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX",
+           "STALE_S", "UNADOPTED_S"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
