@@ -36,7 +36,8 @@ def _lin(d):
 
 def _simplified(e):
     """sympy's simplify of e, or 0 at once when e cancels to 0 (a rational function that is identically
-    zero: simplify returns 0 for it too, after 0.25-0.8 s of CPU in (42)'s equilibrium fact)."""
+    zero: simplify returns 0 for it too, after 0.77 s of CPU in (42)'s equilibrium fact
+    on a slow host)."""
     return sp.S.Zero if sp.cancel(e) == 0 else sp.simplify(e)
 
 

@@ -101,7 +101,7 @@ def sparse_benchmark() -> SparseBenchmark | None:
     Snakemake's sampler (snakemake.benchmark.BenchmarkTimer, a thread in Snakemake's own process)
     observes the process it started and that process's children: for a forked job, the waiting process,
     whose CPU time and memory say nothing of the job (the fork is the server's child).  Each sample
-    walks /proc (psutil: every process's parent, the observed ones' memory maps): about 5 ms of the
+    walks /proc (psutil: every process's parent, the observed ones' memory maps): 4.8 ms of the
     workflow's CPU on this machine, beside the jobs; 0.7-0.9 s over a cold build's 29 jobs.  The job's
     wall time (the file's `s`) is measured apart and does not change.
 
