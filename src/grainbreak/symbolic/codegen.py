@@ -19,6 +19,7 @@ from sympy.printing.pycode import MpmathPrinter
 
 from ..core.jsonio import write_text
 from .derivation import load
+from .gcdmemo import shared_gcd_terms
 
 __all__ = ["GROUPS", "generate", "generate_mp", "generate_both", "emit_functions", "digest"]
 
@@ -48,6 +49,7 @@ def _start(json_path, key, printer_class, title, module, exprs=None):
     return exprs, json.load(open(json_path))["quantities"], printer, header
 
 
+@shared_gcd_terms()  # the same code, in less time (grainbreak.symbolic.gcdmemo)
 def generate(json_path, py_path, names=None, key="", exprs=None, cses=None):
     """Write the numpy module for the artefact's quantities to py_path (exprs: the artefact already
     loaded; cses: a dict for the common-subexpression eliminations, shared with generate_mp)."""
@@ -80,6 +82,7 @@ def generate(json_path, py_path, names=None, key="", exprs=None, cses=None):
     write_text(py_path, "\n".join(lines))
 
 
+@shared_gcd_terms()
 def generate_mp(json_path, py_path, names=None, key="", exprs=None, cses=None):
     """Write the mpmath module for the artefact's quantities to py_path: every function returns
     mpmath.mpf at the caller's mpmath precision (exprs, cses: as for generate)."""
@@ -91,6 +94,7 @@ def generate_mp(json_path, py_path, names=None, key="", exprs=None, cses=None):
     write_text(py_path, "\n".join(lines))
 
 
+@shared_gcd_terms()  # one memo for both modules
 def generate_both(json_path, py_path, mp_path, key=""):
     """The numpy and the mpmath module of one artefact (the same files as generate() and
     generate_mp()), the artefact read and each expression's common subexpressions found once."""

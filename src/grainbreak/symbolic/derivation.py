@@ -28,6 +28,7 @@ from ..model import contact as cl
 from ..model.choices import BROKEN_CONTACT_TENSION, THETA_B_ENERGY
 from ..model.geometry import CONTACTS, Contact
 from ..model.stiffness import STIFFNESS
+from .gcdmemo import shared_gcd_terms
 from .parsing import parse
 from .symbols import S
 
@@ -119,8 +120,10 @@ def symmetric_kinematics(q):
     return sub
 
 
+@shared_gcd_terms()
 def derive() -> Derivation:
-    """The derivation (module docstring)."""
+    """The derivation (module docstring), with sympy's gcd_terms remembered meanwhile
+    (grainbreak.symbolic.gcdmemo: the same expressions, in less time)."""
     out = Derivation()
     R, Delta, u, v, theta = S("R"), S("Delta"), S("u"), S("v"), S("theta")
     q = dof_symbols()
