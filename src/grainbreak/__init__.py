@@ -31,7 +31,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                contact-mode classification), assembly, newton, release (at breakage), incremental,
                event_model, events, results                              [never imports sympy]
     symbolic   symbols, grammar (the restricted grammar, no sympy), parsing (restricted parser),
-               derivation, codegen (numpy and mpmath code)
+               derivation, codegen (numpy and mpmath code), gcdmemo (sympy's gcd_terms remembered
+               while those two run)
     model      geometry, contact (laws (13)-(22)), stiffness (the one table), parameters (the one
                table, Sec. 4 rules), choices, sweeps, route (the paper's route as disc states),
                homogenization (Sec. 3)                                     [never imports sympy]
