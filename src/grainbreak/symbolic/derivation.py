@@ -32,7 +32,7 @@ from .gcdmemo import shared_gcd_terms
 from .parsing import parse
 from .symbols import S
 
-__all__ = ["Quantity", "Derivation", "canonical", "derive", "save", "load", "to_record", "dof_symbols",
+__all__ = ["Quantity", "Derivation", "canonical", "at", "derive", "save", "load", "to_record", "dof_symbols",
            "contact_kinematics", "exact_normal", "stiffness", "symmetric_kinematics", "THETA_B_ENERGY",
            "BROKEN_CONTACT_TENSION", "Lazy"]
 
@@ -68,6 +68,22 @@ def canonical(expr):
     on the expression (factor is a function of it alone): the derivation asks for the canonical form of
     the same expression again in 18 of its 47 calls (0.4 of its 2.2 s of CPU)."""
     return sp.factor(expr)
+
+
+def at(expr, values: dict):
+    """expr with each symbol of `values` replaced by its value: what ``expr.subs(values)`` gives here,
+    in less time.  When every key is a Symbol and no value contains a key, this is xreplace: every
+    node that holds a key is rebuilt once, from its arguments with all keys replaced, found by one
+    dictionary look-up per node.  subs replaces one key after the other and, at every node, compares
+    each argument with its replacement (sympy's _aresame), which was a third of the derivation's time.
+    Anything else is left to subs.  With sympy's automatic evaluation the two give the same expressions
+    here: the artefact is the same bytes (tests/test_fast_sympy.py).  Measured (2026-12-24, 4
+    alternating in-process runs of derive() each): 3.95-5.94 s of CPU with subs, 2.62-3.01 s with at."""
+    keys = tuple(values)
+    if all(isinstance(k, sp.Symbol) for k in keys) and not any(
+            isinstance(v, sp.Basic) and v.has(*keys) for v in values.values()):
+        return sp.sympify(expr).xreplace({k: sp.sympify(v) for k, v in values.items()})
+    return expr.subs(values)
 
 
 def dof_symbols():
@@ -132,11 +148,11 @@ def derive() -> Derivation:
     # --- per-contact kinematics and energies under (23) -------------------------------
     psi_pre = 0
     for c in CONTACTS:
-        du_n, du_s, dw = (e.subs(sym) for e in contact_kinematics(c, q, R))
+        du_n, du_s, dw = (at(e, sym) for e in contact_kinematics(c, q, R))
         tag = c.name.replace("-", "")
         out.add(f"du_n_{tag}", du_n, f"(du)^n of contact {c.name} in the kinematics (23), separation > 0", "20")
         out.add(f"du_s_{tag}", du_s, f"(du)^s of contact {c.name} in the kinematics (23)", "21")
-        e = contact_energy(c, q, R, "pre").subs(sym)
+        e = at(contact_energy(c, q, R, "pre"), sym)
         psi_pre += e
         for x in (u, Delta, v):
             out.add(f"dpsi{tag}_d{x}", sp.expand(sp.diff(e, x)), f"coefficient of d{x} in dpsi^({c.name})", "27-32")
@@ -149,29 +165,29 @@ def derive() -> Derivation:
     # general machinery; canonical(.) gives the canonical form either way)
     grad = [sp.expand(sp.diff(psi_pre, x)) for x in (u, v)]
     (a11, a12), (a21, a22) = ([e.coeff(x) for x in (u, v)] for e in grad)
-    b1, b2 = (-e.subs({u: 0, v: 0}) for e in grad)
+    b1, b2 = (-at(e, {u: 0, v: 0}) for e in grad)
     det = a11 * a22 - a12 * a21
     sol = {u: (b1 * a22 - a12 * b2) / det, v: (a11 * b2 - b1 * a21) / det}
     K1e = out.add("K1e", canonical(sol[u] / Delta), "u / Delta in the elastic stage", "35")
     K2e = out.add("K2e", canonical(sol[v] / Delta), "v / Delta in the elastic stage", "35")
     F_uv = out.add("F_uv", sp.expand(sp.diff(psi_pre, Delta)), "F as a function of u, v, Delta", "34")
-    out.add("k_pre", canonical(F_uv.subs({u: K1e * Delta, v: K2e * Delta}) / Delta),
+    out.add("k_pre", canonical(at(F_uv, {u: K1e * Delta, v: K2e * Delta}) / Delta),
                     "secant stiffness F / Delta of the elastic stage", "34")
     lin = {u: K1e * Delta, v: K2e * Delta}
     psi_before = sp.expand(psi_pre)
     for c in CONTACTS:
         tag = c.name.replace("-", "")
         for kind in ("n", "s"):
-            out.add(f"r{kind}_{tag}", canonical(out[f"du_{kind}_{tag}"].subs(lin) / Delta),
+            out.add(f"r{kind}_{tag}", canonical(at(out[f"du_{kind}_{tag}"], lin) / Delta),
                     f"(du)^{kind} of contact {c.name} per unit Delta at equilibrium", "20-21")
 
     # --- does any disc want to rotate? torque = d psi / d omega at the symmetric solution --
     free = dict(sym)
     for d in (1, 2, 3, 4):
         free.pop(q[d][2])
-    psi_free = sum(contact_energy(c, q, R, "pre").subs(free) for c in CONTACTS)
+    psi_free = sum(at(contact_energy(c, q, R, "pre"), free) for c in CONTACTS)
     for d in (1, 2, 3, 4):
-        torque = sp.expand(sp.diff(psi_free, q[d][2]).subs({q[k][2]: 0 for k in (1, 2, 3, 4)})).subs(lin)
+        torque = at(sp.expand(at(sp.diff(psi_free, q[d][2]), {q[k][2]: 0 for k in (1, 2, 3, 4)})), lin)
         out.add(f"torque_{d}", canonical(torque / (R * Delta)),
                 f"d psi / d omega_{d} / (R Delta) at the rotation-free equilibrium (0 = no rotation wanted)",
                 "2.4(1)")
@@ -211,13 +227,13 @@ def energy_balance(key, psi_before, lin):
         if choice == "paper_38":
             # (38) names the relative rotations of 4-3 and 3-1 only, and the shear
             # displacements keep their values (no R(omega_a+omega_b) term).
-            e = contact_energy(c, q, R, "post", drop_normal=broken_tension, moment=False).subs(sym)
+            e = at(contact_energy(c, q, R, "post", drop_normal=broken_tension, moment=False), sym)
             if c.name in ("4-3", "3-1"):
                 km = stiffness(c, "post")[2]
                 dw = cl.relative_rotation(*(rot[q[d][2]] for d in (c.a, c.b)))
                 e += km * R**2 * dw**2 / 2
         else:
-            e = contact_energy(c, q, R, "post", drop_normal=broken_tension).subs(sym_rot)
+            e = at(contact_energy(c, q, R, "post", drop_normal=broken_tension), sym_rot)
         psi_after += e
     key = f"{choice}__{tension}"
     psi_after = sp.expand(psi_after)
@@ -228,8 +244,8 @@ def energy_balance(key, psi_before, lin):
     # Delta into those small expressions (expanding the substituted energy is far slower).
     gap = sp.Poly(sp.expand(psi_after - psi_before), theta)
     a2, a1, a0 = (gap.coeff_monomial(theta**p) for p in (2, 1, 0))
-    a1 = canonical(a1.subs(lin) / Delta)
-    a0 = canonical(a0.subs(lin) / Delta**2)
+    a1 = canonical(at(a1, lin) / Delta)
+    a0 = canonical(at(a0, lin) / Delta**2)
     res.append((f"theta_quad_a__{key}", canonical(a2), "theta^2 coefficient of psi_after - psi_before", "41"))
     res.append((f"theta_quad_b__{key}", a1, "theta^1 coefficient / Delta", "41"))
     res.append((f"theta_quad_c__{key}", a0, "theta^0 coefficient / Delta^2", "41"))
@@ -241,7 +257,7 @@ def energy_balance(key, psi_before, lin):
                     f"theta_b from psi_before = psi_after ({choice}, {tension})", "41"))
     # F just after breakage: d psi_after / d Delta at the same u, v (42) = f0 Delta + f1 R theta
     F_after = sp.expand(sp.diff(psi_after, Delta))
-    res.append((f"F_after0__{key}", canonical(F_after.subs(theta, 0).subs(lin) / Delta),
+    res.append((f"F_after0__{key}", canonical(at(at(F_after, {theta: 0}), lin) / Delta),
                 f"F just after breakage / Delta_b, rotation part excluded ({choice}, {tension})", "43"))
     res.append((f"F_after_theta__{key}", canonical(sp.diff(F_after, theta) / R),
                 f"d F_after / d theta / R ({choice}, {tension}); 0 when rotations do not enter", "43"))

@@ -1,5 +1,6 @@
-"""sympy's gcd_terms remembered during the derivation and the code generation
-(grainbreak.symbolic.gcdmemo): the same results, fewer calls."""
+"""The derivation's two shortcuts through sympy give what sympy gives without them: gcd_terms
+remembered during the derivation and the code generation (grainbreak.symbolic.gcdmemo), and
+substitution by xreplace where it is subs (grainbreak.symbolic.derivation.at)."""
 
 import json
 import os
@@ -12,6 +13,7 @@ import sympy.polys.rationaltools as rationaltools
 from sympy.core import exprtools
 
 from grainbreak.symbolic import gcdmemo
+from grainbreak.symbolic.derivation import at
 from grainbreak.symbolic.gcdmemo import shared_gcd_terms
 
 REPO = Path(__file__).resolve().parents[1]
@@ -55,8 +57,27 @@ def test_non_commutative_terms_are_not_remembered_and_nested_contexts_share_one_
     assert gcdmemo._active is None and exprtools.gcd_terms is ORIGINAL
 
 
+def test_at_is_subs_for_symbols_and_leaves_everything_else_to_subs(monkeypatch):
+    u, v, d = sp.symbols("u v Delta")
+    k1 = (x + 2 * y) / (x * y - z)
+    cases = [((u * x + v) ** 2 * (u - 3 * v) + u / (v + d), {u: k1 * d, v: x * d}),
+             (sp.sqrt(3) * u * v - u**2 / 2 + 1, {u: 0, v: 0}),
+             (sp.Rational(1, 2) * (u - v) ** 2 + x, {u: -v + d, v: 1}),  # the first value holds a key
+             (u * v * x + u * v, {u * v: z}),  # a key that is not a Symbol
+             (sp.Integer(7), {u: 1})]
+    calls = []
+    real_subs = sp.Basic.subs
+    monkeypatch.setattr(sp.Basic, "subs", lambda self, *a, **k: calls.append(a) or real_subs(self, *a, **k))
+    for expr, values in cases:
+        calls.clear()
+        got = at(expr, values)
+        assert got == real_subs(expr, values) and sp.srepr(got) == sp.srepr(real_subs(expr, values))
+        assert bool(calls) == (expr is cases[2][0] or expr is cases[3][0])  # subs only where it must
+
+
 #: in a fresh interpreter: the derivation's files and both generated modules (their sha256), the
-#: number of gcd_terms calls made and of those sympy computed; argv[1] == "off": no module rebound
+#: number of gcd_terms calls made and of those sympy computed; argv[1] == "off": sympy as it is (no
+#: module rebound, and subs where the derivation substitutes)
 SCRIPT = r"""
 import hashlib, json, os, sys, tempfile
 from grainbreak.symbolic import codegen, derivation, gcdmemo
@@ -72,8 +93,9 @@ mods = gcdmemo._bindings(original)
 gcdmemo._ORIGINAL, gcdmemo._remembered = computed, asked
 for m in mods:  # sympy's calls counted in both modes
     m.gcd_terms = computed
-if sys.argv[1] == "off":  # the context rebinds nothing: sympy as it is
+if sys.argv[1] == "off":  # the context rebinds nothing, and subs substitutes: sympy as it is
     gcdmemo._bindings = lambda fn: [] if fn is computed else [m for m in mods if m.gcd_terms is fn]
+    derivation.at = lambda expr, values: expr.subs(values)
 os.chdir(tempfile.mkdtemp())  # relative paths: the generated modules name the artefact's path
 paths = {k: k for k in ("derivation.json", "derivation.tex", "closed_form.py", "closed_form_mp.py")}
 derivation.save(derivation.derive(), paths["derivation.json"], paths["derivation.tex"])
@@ -91,7 +113,7 @@ def _run(mode):
     return json.loads(r.stdout)
 
 
-def test_the_derivation_and_the_generated_modules_are_the_same_bytes_with_fewer_gcd_terms_computed():
+def test_the_derivation_and_the_generated_modules_are_the_same_bytes_as_with_sympy_alone():
     memo, plain = _run("on"), _run("off")
     assert memo["sha256"] == plain["sha256"]
     assert memo["left_bound"] == [] == plain["left_bound"]  # every module as it was after the context
