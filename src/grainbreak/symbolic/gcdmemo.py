@@ -5,16 +5,16 @@ sympy's ``together`` (which ``factor`` calls first) and ``factor_terms`` (the "b
 expression, and neither remembers what it found.  The derivation's expressions share their factors:
 a coefficient of the energy balance (41) after u = K1e Delta, v = K2e Delta is a sum over copies of
 K1e and K2e, and the canonical forms of (35)-(43) share the irreducible polynomials of their
-denominators.  So most calls repeat one made before: measured on the derivation (2026-12-24), 200
-calls of which 28 distinct, the repeats 1.25 of the derivation's 6.2 s of CPU; in the code generation
-110 calls, 34 distinct, 0.86 of 5.5 s.
+denominators.  So most calls repeat one made before: measured on the derivation (2026-12-24, before
+grainbreak.symbolic.derivation.at), 200 calls of which 28 distinct, the repeats 1.25 of the
+derivation's 6.2 s of CPU; in the code generation 110 calls, 34 distinct, 0.86 of 5.5 s.
 
 ``shared_gcd_terms()`` is a context in which gcd_terms returns what it returned before for the same
 arguments (the same terms in the same order, the same flags).  gcd_terms is a function of its
 arguments alone (it builds its result from the terms; the Dummy symbols it masks non-commutative parts
 with are replaced back before it returns, and only terms that are all commutative are remembered), so
-everything computed in the context is what it is without it: tests/test_gcdmemo.py compares the
-derivation's artefact and both generated modules byte for byte with and without.
+everything computed in the context is what it is without it: tests/test_fast_sympy.py compares
+the derivation's artefact and both generated modules byte for byte with and without.
 
 Limits: it rebinds the name ``gcd_terms`` in the sympy modules that imported it (exprtools,
 rationaltools, radsimp, fu, ..., and any imported during the context), for the context only, in one
