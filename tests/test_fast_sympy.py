@@ -1,6 +1,7 @@
-"""The derivation's two shortcuts through sympy give what sympy gives without them: gcd_terms
-remembered during the derivation and the code generation (grainbreak.symbolic.gcdmemo), and
-substitution by xreplace where it is subs (grainbreak.symbolic.derivation.at)."""
+"""The derivation's shortcuts through sympy give what sympy gives without them: gcd_terms
+remembered during the derivation and the code generation (grainbreak.symbolic.gcdmemo), substitution
+by xreplace where it is subs (grainbreak.symbolic.derivation.at), and a job's larger sympy cache
+(grainbreak.core.jobs.SYMPY_CACHE)."""
 
 import json
 import os
@@ -77,7 +78,7 @@ def test_at_is_subs_for_symbols_and_leaves_everything_else_to_subs(monkeypatch):
 
 #: in a fresh interpreter: the derivation's files and both generated modules (their sha256), the
 #: number of gcd_terms calls made and of those sympy computed; argv[1] == "off": sympy as it is (no
-#: module rebound, and subs where the derivation substitutes)
+#: module rebound, subs where the derivation substitutes, sympy's own cache size)
 SCRIPT = r"""
 import hashlib, json, os, sys, tempfile
 from grainbreak.symbolic import codegen, derivation, gcdmemo
@@ -101,14 +102,18 @@ paths = {k: k for k in ("derivation.json", "derivation.tex", "closed_form.py", "
 derivation.save(derivation.derive(), paths["derivation.json"], paths["derivation.tex"])
 codegen.generate_both(paths["derivation.json"], paths["closed_form.py"], paths["closed_form_mp.py"], key="k")
 left = [n for n, m in sys.modules.items() if getattr(m, "gcd_terms", None) is asked]
-print(json.dumps({"calls": calls, "left_bound": left,
+import sympy.core.cache
+print(json.dumps({"calls": calls, "left_bound": left, "cache_size": sympy.core.cache.SYMPY_CACHE_SIZE,
                   "sha256": {k: hashlib.sha256(open(p, "rb").read()).hexdigest() for k, p in paths.items()}}))
 """
 
 
 def _run(mode):
-    r = subprocess.run([sys.executable, "-c", SCRIPT, mode], capture_output=True, text=True,
-                       env={**os.environ, "PYTHONPATH": str(REPO / "src")})
+    from grainbreak.core.jobs import SYMPY_CACHE
+
+    env = {k: v for k, v in os.environ.items() if k != "SYMPY_CACHE_SIZE"}  # "off": sympy's own cache size
+    env = {**env, "PYTHONPATH": str(REPO / "src"), **(SYMPY_CACHE if mode == "on" else {})}  # "on": a job's
+    r = subprocess.run([sys.executable, "-c", SCRIPT, mode], capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr[-3000:]
     return json.loads(r.stdout)
 
@@ -116,6 +121,7 @@ def _run(mode):
 def test_the_derivation_and_the_generated_modules_are_the_same_bytes_as_with_sympy_alone():
     memo, plain = _run("on"), _run("off")
     assert memo["sha256"] == plain["sha256"]
+    assert memo["cache_size"] > plain["cache_size"]  # a job's sympy cache, and sympy's own
     assert memo["left_bound"] == [] == plain["left_bound"]  # every module as it was after the context
     assert plain["calls"]["asked"] == 0  # nothing rebound: sympy as it is
     # with the memo, every call sympy made without it is asked for, and most are answered from the memo

@@ -585,3 +585,72 @@ def test_the_socket_folders_of_killed_runs_are_removed_and_no_other(tmp_path, se
     assert starting.exists() and live.exists() and other.exists()
     r, out = _run(tmp_path, server, "plain")  # the live server still serves
     assert r.returncode == 0 and out["forked"] is True
+
+
+SYMPY_CACHE_JOB = f"""
+import os, sys
+sys.path.insert(0, {str(SRC)!r})
+from grainbreak.core import jobs, jobserver
+if sys.argv[1] == "sympy-first":
+    import sympy
+if sys.argv[1] == "start":  # what every job script does first
+    import types
+    jobs.start(types.SimpleNamespace(log=[os.path.join(os.path.dirname(sys.argv[0]), "log.txt")], params={{}}))
+else:
+    jobs.size_sympy_cache()
+    jobserver.delegate(1)
+import sympy.core.cache
+print(sympy.core.cache.SYMPY_CACHE_SIZE, os.environ.get("SYMPY_CACHE_SIZE"), jobserver.forked())
+"""
+
+
+def _sympy_cache(tmp_path, how, env):
+    """(sympy's cache size, SYMPY_CACHE_SIZE in the environment, forked) as the probe job saw them."""
+    script = tmp_path / "job.py"
+    script.write_text(SYMPY_CACHE_JOB)
+    r = subprocess.run([sys.executable, str(script), how], capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 0, r.stderr
+    return tuple(r.stdout.split("\n")[0].split())
+
+
+def _without_size(**extra):
+    return {**{k: v for k, v in os.environ.items() if k not in ("SYMPY_CACHE_SIZE", jobserver.SOCKET_ENV)},
+            **extra}
+
+
+def test_a_job_gives_sympy_the_jobs_cache_size_before_it_is_imported(tmp_path):
+    from grainbreak.core.jobs import SYMPY_CACHE
+
+    size = SYMPY_CACHE["SYMPY_CACHE_SIZE"]
+    # a job in its own process: sympy imported after the call has the job's size; jobs.start() makes it
+    assert _sympy_cache(tmp_path, "plain", _without_size()) == (size, size, "False")
+    assert _sympy_cache(tmp_path, "start", _without_size()) == (size, size, "False")
+    # a value of the environment is kept
+    assert _sympy_cache(tmp_path, "plain", _without_size(SYMPY_CACHE_SIZE="321")) == ("321", "321", "False")
+    # sympy imported already: too late, nothing set (sympy's own default)
+    own, env, _ = _sympy_cache(tmp_path, "sympy-first", _without_size())
+    assert own != size and env == "None"
+
+
+def test_the_server_imports_sympy_with_the_jobs_cache_size_and_its_forks_have_it(tmp_path):
+    folder = tmp_path / "s"
+    folder.mkdir()
+    path = folder / "socket"
+    base = {k: v for k, v in os.environ.items() if k != "SYMPY_CACHE_SIZE"}
+    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
+            f"Server({str(path)!r}, os.getppid()).run(preload=('sympy',), first=1)")
+    proc = subprocess.Popen([sys.executable, "-c", code], env=base)
+    try:
+        assert _wait(path.exists), "the server's socket did not appear"
+        script = tmp_path / "job.py"
+        script.write_text(SYMPY_CACHE_JOB)
+        # the caller's own environment sets another size: the fork has sympy as the server imported it
+        r = subprocess.run([sys.executable, str(script), "plain"], capture_output=True, text=True, timeout=120,
+                           env={**base, jobserver.SOCKET_ENV: str(path), "SYMPY_CACHE_SIZE": "321"})
+        assert r.returncode == 0, r.stderr
+        from grainbreak.core.jobs import SYMPY_CACHE
+
+        assert r.stdout.split("\n")[0] == f"{SYMPY_CACHE['SYMPY_CACHE_SIZE']} 321 True"
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)

@@ -19,7 +19,7 @@ import struct
 import sys
 import time
 
-from .jobs import TRACE_ENV
+from .jobs import TRACE_ENV, size_sympy_cache
 from .jobserver import HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, line, mark_forked
 
 __all__ = ["Server", "serve"]
@@ -136,6 +136,7 @@ class Server:
         """Listen, import preload[:first], then serve; the rest of preload is imported between jobs, one
         module at a time, whenever no job waits (a job forked before that imports what it needs)."""
         os.environ.update(ONE_THREAD)
+        size_sympy_cache()  # before PRELOAD imports sympy: the forks' cache (grainbreak.core.jobs)
         signal.signal(signal.SIGTERM, self._stop)
         # Ctrl-C reaches the whole process group: the jobs take it as they would without a server, and
         # Snakemake, which then stops the server (onerror) once they are done

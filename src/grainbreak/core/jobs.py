@@ -27,9 +27,18 @@ import time
 from . import jobserver
 from .errors import GrainbreakError, report_line
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "start", "finish", "usage", "in_job", "Recording", "one_line_errors"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "size_sympy_cache", "start", "finish", "usage", "in_job",
+           "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
+#: sympy's cache in a job: room for 100000 results per cached function instead of sympy's 1000.  The
+#: derivation alone keeps 6337 results in 125 cached functions, and some of those functions pass
+#: 1000, so that sympy computed again what it had just forgotten: in 4 alternating in-process runs
+#: (2026-12-24) `derive()` took 2.74-2.89 s of CPU with 1000 and 2.29-2.42 s with 100000, the
+#: equation check 6.50-8.08 s and 6.37-7.18 s, the code generation 2.44-2.82 s and 2.24-2.98 s, the
+#: same results (tests/test_fast_sympy.py), 12 MB more at the peak.  sympy reads SYMPY_CACHE_SIZE
+#: once, as it is imported; a value already in the environment is kept.
+SYMPY_CACHE = {"SYMPY_CACHE_SIZE": "100000"}
 #: sections whose members are recorded one by one (the others as a whole)
 COLLECTIONS = ("parameter_sets", "figures", "benchmarks", "studies", "solver")
 
@@ -98,12 +107,21 @@ def in_job() -> bool:
     return _IN_JOB
 
 
+def size_sympy_cache():
+    """Give sympy the job's cache size (SYMPY_CACHE), unless it is imported already (then it is too late)
+    or the environment sets one."""
+    if "sympy" not in sys.modules:
+        for key, value in SYMPY_CACHE.items():
+            os.environ.setdefault(key, value)
+
+
 def start(snakemake) -> dict:
     """Redirect stderr to the rule's log and return the job's configuration (a dict).  First, a job of
     a local run with a job server is handed over to it (grainbreak.core.jobserver): this process then
     waits for the server's fork of the job and ends with its exit status, and the fork runs the script
     from its first line, this function included, and goes on past this point."""
     global _IN_JOB
+    size_sympy_cache()  # before the hand-over: the fork's environment is this one's
     jobserver.delegate(getattr(snakemake, "threads", 1))
     _IN_JOB = True
     sys.stderr = open(snakemake.log[0], "w")
