@@ -44,7 +44,7 @@ def test_in_the_context_a_repeated_call_returns_the_first_result_and_each_flag_i
 
 
 def test_non_commutative_terms_are_not_remembered_and_nested_contexts_share_one_memo():
-    A, B = sp.symbols("A B", commutative=False)
+    A = sp.Symbol("A", commutative=False)
     with shared_gcd_terms():
         nc = A * x + A * y
         assert exprtools.gcd_terms(nc) == ORIGINAL(nc)

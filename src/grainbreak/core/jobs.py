@@ -32,8 +32,9 @@ __all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "size_sympy_cache", "start
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sympy's cache in a job: room for 100000 results per cached function instead of sympy's 1000.  The
-#: derivation alone keeps 6337 results in 125 cached functions, and some of those functions pass
-#: 1000, so that sympy computed again what it had just forgotten: in 4 alternating in-process runs
+#: derivation alone keeps 6331 results in 125 cached functions with room for them all, 4795 of them in
+#: one (AssocOp.__new__, which builds every sum and product), so that with 1000 sympy computed again what
+#: it had just forgotten: in 4 alternating in-process runs
 #: (2026-12-24) `derive()` took 2.74-2.89 s of CPU with 1000 and 2.29-2.42 s with 100000, the
 #: equation check 6.50-8.08 s and 6.37-7.18 s, the code generation 2.44-2.82 s and 2.24-2.98 s, the
 #: same results (tests/test_fast_sympy.py), 12 MB more at the peak.  sympy reads SYMPY_CACHE_SIZE
