@@ -87,3 +87,98 @@ def test_save_skips_the_draw_for_the_layout_engine_tight_layout_leaves_and_write
     for name in ("f.pdf", "f.png"):
         a, b = (tmp_path / "now" / name).read_bytes(), (tmp_path / "with_engine" / name).read_bytes()
         assert len(a) > 1000 and a == b, name
+
+
+def _layout_figure(kind):
+    """Four Axes (log and linear, a colorbar, a suptitle) laid out with a rect, by matplotlib's own
+    Figure.tight_layout ("plain") or by grainbreak.outputs.mpl.tight_layout."""
+    import numpy as np
+
+    from grainbreak.outputs import mpl
+
+    fig, axes = mpl.plt.subplots(2, 2, figsize=(8, 6))
+    x = np.logspace(-6, 2, 40)
+    axes[0, 0].loglog(x, x**2)
+    axes[0, 0].set_ylabel("error, relative")
+    axes[0, 1].semilogx(x, np.sin(np.log(x)))
+    axes[0, 1].set_title("a title\non two lines")
+    m = axes[1, 0].pcolormesh(np.arange(5), np.arange(4), np.arange(12.0).reshape(3, 4), shading="flat")
+    fig.colorbar(m, ax=axes[1, 0])
+    axes[1, 1].plot([0, 1], [1e5, 3e5])
+    axes[1, 1].set_xlabel("Δ (µm)")
+    fig.suptitle("a suptitle", fontsize=9)
+    if kind == "plain":
+        fig.tight_layout(rect=(0, 0.05, 1, 0.95))
+    else:
+        mpl.tight_layout(fig, rect=(0, 0.05, 1, 0.95))
+    return fig
+
+
+def test_tight_layout_asks_each_axes_for_its_box_once_and_lays_out_and_draws_what_matplotlib_does(tmp_path,
+                                                                                                  monkeypatch):
+    """With a rect, matplotlib computes every Axes' tight box twice (the second time for nothing that
+    changed); grainbreak's tight_layout computes it once, and gives the same subplot parameters and the
+    same PNG and PDF bytes."""
+    import matplotlib._tight_layout
+    import matplotlib.artist
+
+    from grainbreak.outputs import mpl
+
+    real = matplotlib.artist._get_tightbbox_for_layout_only
+    asked = []
+
+    def counted(obj, *args, **kwargs):
+        asked.append(obj)
+        return real(obj, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.artist, "_get_tightbbox_for_layout_only", counted)
+    out = {}
+    for kind in ("plain", "memo"):
+        asked.clear()
+        fig = _layout_figure(kind)
+        top = [obj for obj in asked if obj in fig.axes]
+        out[kind] = {"per_axes": sorted({top.count(ax) for ax in fig.axes}),
+                     "pars": [getattr(fig.subplotpars, k) for k in ("left", "bottom", "right", "top", "wspace", "hspace")]}
+        (tmp_path / kind).mkdir()
+        mpl.save(fig, str(tmp_path / kind / "f.pdf"), str(tmp_path / kind / "f.png"), dpi=80)
+        assert matplotlib._tight_layout.martist is matplotlib.artist  # given back
+    assert len(fig.axes) == 5 and out["plain"]["per_axes"] == [2] and out["memo"]["per_axes"] == [1]
+    assert out["memo"]["pars"] == out["plain"]["pars"]
+    assert out["plain"]["pars"][1] > 0.05 and out["plain"]["pars"][3] < 0.95  # the rect was used
+    for name in ("f.pdf", "f.png"):
+        a, b = (tmp_path / "plain" / name).read_bytes(), (tmp_path / "memo" / name).read_bytes()
+        assert len(a) > 1000 and a == b, name
+
+
+def test_tight_layout_is_matplotlibs_own_when_matplotlib_does_not_reach_the_box_by_the_expected_name(
+        monkeypatch):
+    """A matplotlib whose _tight_layout does not call matplotlib.artist under the name `martist` gets
+    nothing rebound: Figure.tight_layout runs as it is; and after an error the name is given back."""
+    import types
+
+    import matplotlib._tight_layout
+    import matplotlib.artist
+
+    from grainbreak.outputs import mpl
+
+    other = types.SimpleNamespace(_get_tightbbox_for_layout_only=matplotlib.artist._get_tightbbox_for_layout_only)
+    monkeypatch.setattr(matplotlib._tight_layout, "martist", other)
+    seen = []
+    monkeypatch.setattr(mpl.plt.Figure, "tight_layout",
+                        lambda self, **kw: seen.append(matplotlib._tight_layout.martist))
+    fig = mpl.plt.figure()
+    mpl.tight_layout(fig, rect=(0, 0, 1, 1))
+    assert seen == [other] and matplotlib._tight_layout.martist is other
+    monkeypatch.setattr(matplotlib._tight_layout, "martist", matplotlib.artist)
+
+    def fails(self, **kw):
+        assert isinstance(matplotlib._tight_layout.martist, mpl._EachBboxOnce)
+        raise RuntimeError("layout failed")
+
+    monkeypatch.setattr(mpl.plt.Figure, "tight_layout", fails)
+    try:
+        mpl.tight_layout(fig)
+    except RuntimeError:
+        pass
+    assert matplotlib._tight_layout.martist is matplotlib.artist
+    mpl.plt.close(fig)

@@ -12,7 +12,7 @@ import textwrap
 import numpy as np
 
 from .figdata import QUANTITIES, fig5_dem_differences
-from .mpl import plt, save
+from .mpl import plt, save, tight_layout
 
 __all__ = ["plot_fig5", "plot_sec3", "fig5_caption"]
 
@@ -129,7 +129,7 @@ def plot_fig5(data, dem, pdf_path, png_path):
     bx.legend(fontsize=6, loc="lower left")
     note = textwrap.fill(fig5_caption(data, dem), 200) + "\n" + textwrap.fill(data["note"], 200)
     fig.text(0.01, 0.01, note + f"\nChoices: {data['choices']}", fontsize=5.8, va="bottom")
-    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    tight_layout(fig, rect=(0, 0.09, 1, 1))
     save(fig, pdf_path, png_path, dpi=150)
 
 
@@ -223,5 +223,5 @@ def plot_sec3(data, pdf_path, png_path):
     ]
     note.text(0.0, 1.0, "\n".join(textwrap.fill(t, 62, subsequent_indent="  ") for t in why), fontsize=6.6,
               va="top", ha="left", transform=note.transAxes)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    tight_layout(fig, rect=(0, 0, 1, 0.96))
     save(fig, pdf_path, png_path, dpi=150)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mpl import plt, save
+from .mpl import plt, save, tight_layout
 
 __all__ = ["plot_fit"]
 
@@ -29,5 +29,5 @@ def plot_fit(out, pdf_path, png_path):
     ax2.set_ylabel("data − model (N)")
     ax2.set_xlabel("Δ (µm)")
     ax2.set_title(f"residual: rms {out['residual']['rms']:.3g} N, {out['residual']['n']} points", fontsize=8)
-    fig.tight_layout()
+    tight_layout(fig)
     save(fig, pdf_path, png_path, dpi=130)

@@ -37,7 +37,7 @@ if in_job():
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-__all__ = ["plt", "save"]
+__all__ = ["plt", "save", "tight_layout"]
 
 
 def _reproducible(fig):
@@ -63,6 +63,49 @@ def _without_placeholder_layout(fig):
     if (isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine)
             and not rc["figure.autolayout"] and not rc["figure.constrained_layout.use"]):
         fig.set_layout_engine(None)
+
+
+class _EachBboxOnce:
+    """matplotlib.artist as matplotlib._tight_layout sees it during one grainbreak.outputs.mpl.tight_layout:
+    its _get_tightbbox_for_layout_only remembers what it returned for each (Axes, renderer); every other
+    name is matplotlib.artist's own."""
+
+    def __init__(self, artist_module):
+        self._module, self._seen = artist_module, {}
+
+    def __getattr__(self, name):
+        return getattr(self._module, name)
+
+    def _get_tightbbox_for_layout_only(self, obj, *args, **kwargs):
+        key = (id(obj), tuple(map(id, args)), tuple(sorted(kwargs.items())))
+        if key not in self._seen:  # the objects are kept with the result: their ids stay theirs
+            self._seen[key] = (obj, args, self._module._get_tightbbox_for_layout_only(obj, *args, **kwargs))
+        return self._seen[key][2]
+
+
+def tight_layout(fig, **kwargs):
+    """``fig.tight_layout(**kwargs)``, with each Axes' tight bounding box computed once instead of twice.
+
+    With a ``rect``, matplotlib's ``get_tight_layout_figure`` calls ``_auto_adjust_subplotpars`` twice,
+    the second time with the rectangle moved by the margins the first found; nothing of the figure
+    changes in between, and each call asks every Axes for its tight bounding box (its ticks and labels
+    laid out again): the second half of the work gives what the first did.  Here the Axes' boxes of the
+    first call are handed to the second (only the calls ``_tight_layout`` makes itself: an Axes asking
+    its children goes to matplotlib as before), so the subplot parameters and every byte drawn are the
+    same (tests/test_mpl.py).  If matplotlib's ``_tight_layout`` does not reach the function through the
+    module name this expects, ``fig.tight_layout`` runs as it is.
+    """
+    import matplotlib._tight_layout as layout
+    import matplotlib.artist
+
+    if getattr(layout, "martist", None) is not matplotlib.artist:
+        fig.tight_layout(**kwargs)
+        return
+    layout.martist = _EachBboxOnce(matplotlib.artist)
+    try:
+        fig.tight_layout(**kwargs)
+    finally:
+        layout.martist = matplotlib.artist
 
 
 def save(fig, pdf_path, png_path, dpi):

@@ -8,7 +8,7 @@ import textwrap
 
 import numpy as np
 
-from .mpl import plt, save
+from .mpl import plt, save, tight_layout
 
 __all__ = ["plot_work_precision", "plot_study", "plot_crosscheck"]
 
@@ -43,7 +43,7 @@ def plot_work_precision(data, pdf_path, png_path):
     thr = data["throughput"]
     fig.text(0.01, 0.01, f"Vectorized closed form: {thr['sets_per_s']:.3g} breakage points per second "
              f"({thr['n']} sets). Timings vary between runs and machines (2 cores here).", fontsize=7)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    tight_layout(fig, rect=(0, 0.05, 1, 1))
     save(fig, pdf_path, png_path, dpi=150)
 
 
@@ -98,7 +98,7 @@ def plot_study(name, study, rows, curves, pdf_path, png_path):
                 ax.set_ylabel("−σ_d (N/m)")
         ax.legend(fontsize=7)
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.94))
+    tight_layout(fig, rect=(0, 0, 1, 0.94))
     save(fig, pdf_path, png_path, dpi=130)
 
 
@@ -186,5 +186,5 @@ def plot_crosscheck(rec, pdf_path, png_path):
              va="bottom")
     fig.suptitle("Our DEM (LAMMPS: bpm/rotational bonds, granular contacts) against the solver at every paper set",
                  fontsize=10)
-    fig.tight_layout(rect=(0, 0.09, 1, 0.97))
+    tight_layout(fig, rect=(0, 0.09, 1, 0.97))
     save(fig, pdf_path, png_path, dpi=120)

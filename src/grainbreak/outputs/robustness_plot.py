@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mpl import plt, save
+from .mpl import plt, save, tight_layout
 
 __all__ = ["plot_robustness", "COLORS"]
 
@@ -83,5 +83,5 @@ def plot_robustness(summary, unknowns, pdf_path, png_path):
         ax4.set_xticklabels(unknowns, rotation=40, ha="right", fontsize=6)
         ax4.set_yticks([])
         ax4.set_title("first-order index", fontsize=8)
-    fig.tight_layout()
+    tight_layout(fig)
     save(fig, pdf_path, png_path, dpi=110)
