@@ -37,6 +37,9 @@ class Probe:
 probe = types.ModuleType("teardown_probe")
 probe.probe = Probe(os.path.abspath("teardown.txt"))
 sys.modules["teardown_probe"] = probe
+# and one that only the collector frees: alive at the exit, then (its module cleared) held by a cycle alone
+probe.cycle = Probe(os.path.abspath("cycle.txt"))
+probe.cycle.itself = probe.cycle
 
 if config.get("refuse"):
     sys.stderr.write("refused\\n")
@@ -71,13 +74,61 @@ def _env(wf, **extra):
     return env
 
 
-def run(wf, *args, command=None, **env):
-    """Run a command in wf: (exit code, output, whether the interpreter was torn down)."""
-    probe = wf / "teardown.txt"
+def run(wf, *args, command=None, cycles=None, **env):
+    """Run a command in wf: (exit code, output, whether the interpreter was torn down); with a list as
+    `cycles`, whether the collector freed the probe held by a cycle alone is appended to it."""
+    probe, cycle = wf / "teardown.txt", wf / "cycle.txt"
     probe.unlink(missing_ok=True)
+    cycle.unlink(missing_ok=True)
     cmd = command or [sys.executable, "-m", "snakemake", "-j1", *args]
     r = subprocess.run(cmd, cwd=wf, env=_env(wf, **env), capture_output=True, text=True)
+    if cycles is not None:
+        cycles.append(cycle.exists())
     return r.returncode, r.stdout + r.stderr, probe.exists()
+
+
+def _left(folder):
+    """What a run left in a folder: each file's path and contents (Snakemake's logs by their count: their
+    names hold the time), the folders' paths."""
+    out = {}
+    for path in sorted(folder.rglob("*")):
+        rel = str(path.relative_to(folder))
+        if rel.startswith(".snakemake/log/"):
+            out.setdefault("logs", 0)
+            out["logs"] += 1
+        elif path.is_file() and rel not in ("teardown.txt", "cycle.txt"):
+            out[rel] = "metadata" if rel.startswith(".snakemake/metadata/") else path.read_bytes()
+        elif path.is_dir():
+            out[rel] = "dir"
+    return out
+
+
+def test_a_run_with_jobs_ends_with_the_teardown_less_the_collectors_walks_and_leaves_the_same(tmp_path):
+    """A successful run that ran a job: the teardown still frees every object its references hold (the
+    probe's __del__ runs), but not the objects only a cycle holds (gc.freeze: the collector no longer
+    reaches them); with GRAINBREAK_QUICK_EXIT=0 the collector frees those too.  Either way the run leaves
+    the same files in its folder and nothing in its temporary directory, and its log is complete."""
+    left, cycles = {}, []
+    for mode in ("frozen", "python"):
+        wf = tmp_path / mode
+        wf.mkdir()
+        (wf / "Snakefile").write_text(SNAKEFILE)
+        tmp = tmp_path / f"tmp_{mode}"
+        tmp.mkdir()
+        env = {"TMPDIR": str(tmp)} | ({quickexit.ENV: "0"} if mode == "python" else {})
+        code, out, torn = run(wf, cycles=cycles, **env)
+        assert code == 0 and (wf / "out.txt").exists() and torn, out
+        log = sorted((wf / ".snakemake" / "log").glob("*.log"))[-1].read_text()
+        assert "1 of 2 steps" in log and "2 of 2 steps (100%) done" in log and "Complete log" in out, log
+        left[mode] = _left(wf)
+        assert sorted(p.name for p in tmp.iterdir()) == [], mode
+        # a failing run: Python's own exit, the collector's walks included
+        (wf / "out.txt").unlink()
+        failed = []
+        code, out, torn = run(wf, "--config", "fail=1", cycles=failed, **env)
+        assert code == 1 and torn and failed == [True], out
+    assert cycles == [False, True]
+    assert left["frozen"] == left["python"] and "out.txt" in left["frozen"] and left["frozen"]["logs"] == 1
 
 
 def test_a_run_with_nothing_to_do_ends_without_the_teardown(wf):

@@ -34,7 +34,9 @@ from grainbreak.paper.files import PRINTED_USED, validate_paper
 from grainbreak.verify.lammps.settings import BASE_SETTINGS, REPEAT_SETTINGS
 
 # A run with nothing to do (the no-op) ends without Python's teardown of Snakemake's interpreter, which
-# has nothing left to write (grainbreak.core.quickexit; GRAINBREAK_QUICK_EXIT=0 keeps Python's exit).
+# has nothing left to write; a successful run with jobs ends with the teardown, less the collector's
+# walks over the objects alive at its exit (grainbreak.core.quickexit; GRAINBREAK_QUICK_EXIT=0 keeps
+# Python's exit).
 quick_exit_after_noop()
 
 

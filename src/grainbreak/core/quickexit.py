@@ -1,4 +1,5 @@
-"""Snakemake's process, after a run with nothing to do, ends without tearing the interpreter down.
+"""Snakemake's process, after a run with nothing to do, ends without tearing the interpreter down;
+after a run that ran jobs, without the garbage collector's walks over what is alive at its exit.
 
 A `snakemake` command with nothing to do (the no-op, or a dry run of it) reads the workflow, builds the
 DAG, logs "Nothing to be done" and writes nothing but its log.  Python then tears the interpreter down:
@@ -10,7 +11,7 @@ grainbreak's jobs end (grainbreak.core.jobs.finish): every exit handler runs (Sn
 logging shut down, its temporary files removed), the standard streams are flushed, and the process
 exits with Snakemake's status, 0, without the teardown.
 
-Only when all of these hold; otherwise the exit is Python's own, unchanged:
+Only when all of these hold; otherwise the exit is Python's own (but see the next paragraph):
   * the program is Snakemake's command line: its `__main__` is Snakemake's entry point (the
     `snakemake` script or `python -m snakemake`), or a script that says it is one
     (`SNAKEMAKE_COMMAND_LINE = True`: workflow/scripts/snakemake_phases.py), so that the exit of
@@ -22,6 +23,23 @@ Only when all of these hold; otherwise the exit is Python's own, unchanged:
   * no thread but the main one is alive (Python would wait for it);
   * the environment does not set GRAINBREAK_QUICK_EXIT=0 (to compare, or to rule it out).
 
+A run that did run jobs and succeeded (the conditions above but the third and the fourth) ends with
+Python's teardown, as before, with one thing left out: as Snakemake asks for its exit, `gc.freeze()`
+moves every object alive at that moment out of the collector's reach (the threads still alive, such as
+the two Snakemake leaves after a run with jobs, are waited for as before; what they make afterwards the
+collector still frees).  Python's teardown clears the modules one by one and runs a full
+collection at several of its steps, and each walked the whole of Snakemake's heap (about 144 000
+objects and 1500 modules after a run of three of this workflow's jobs): that walking was about 0.45 s
+of a 0.5 s teardown (measured with an exit handler of Snakemake's process, with and without the
+freeze, on a host where the reference workload of workflow/scripts/bench_pipeline.py took 1.9 s;
+README, "Build speed").  Everything else of the
+teardown is done as before: each object freed as its last reference goes, with its `__del__`, and every
+exit handler.  What is not done is what only the collector does: freeing the objects of Snakemake's
+heap that only reference cycles keep alive, which the process's end returns to the system, with their
+finalizers (`__del__`, weakref callbacks) not run.  A file that such a finalizer alone would flush or
+remove would stay as it was; the tests compare what a run leaves in its folder and in the temporary
+directory with and without the freeze (tests/test_quickexit.py).
+
 Limits: it relies on three names of the pinned Snakemake -- `snakemake.cli.main`, the logger of
 `snakemake.logging` and `snakemake.common.NOTHING_TO_BE_DONE_MSG`.  If one is missing nothing is
 installed (the exit is Python's), and tests/test_quickexit.py fails, so an upgrade that renames one is
@@ -32,6 +50,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import gc
 import logging
 import os
 import sys
@@ -71,9 +90,15 @@ class _NothingToDo(logging.Filter):
         return True
 
 
-def _quick(status, cli_main, caller) -> bool:
+def _success(status, cli_main, caller) -> bool:
+    """Snakemake's command line ends with its success: the conditions of the module docstring but the
+    third and the fourth (whether a job ran, whether a thread is alive)."""
     return (status == 0 and type(status) is int and caller is cli_main.__code__
-            and _state["nothing_to_do"] and os.environ.get(ENV, "1") != "0" and command_line_program()
+            and os.environ.get(ENV, "1") != "0" and command_line_program())
+
+
+def _quick(status, cli_main, caller) -> bool:
+    return (_state["nothing_to_do"] and _success(status, cli_main, caller)
             and all(t is threading.main_thread() or t.daemon for t in threading.enumerate()))
 
 
@@ -94,12 +119,15 @@ def quick_exit_after_noop() -> bool:
     python_exit = sys.exit
 
     def exit(status=None):  # noqa: A001  (sys.exit, as called)
-        if _quick(status, cli_main, sys._getframe(1).f_code):
+        caller = sys._getframe(1).f_code
+        if _quick(status, cli_main, caller):
             atexit._run_exitfuncs()  # every exit handler, once (then none is left)
             for stream in (sys.stdout, sys.stderr, sys.__stdout__, sys.__stderr__):
                 with contextlib.suppress(Exception):
                     stream.flush()
             os._exit(0)
+        if _success(status, cli_main, caller):
+            gc.freeze()  # a run with jobs: the teardown without the collector's walks (module docstring)
         python_exit(status)
 
     exit.__doc__ = python_exit.__doc__
