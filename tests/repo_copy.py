@@ -81,3 +81,14 @@ def tree_state(root: Path) -> dict[str, tuple[str, int]]:
             state[str(path.relative_to(root))] = (hashlib.sha256(path.read_bytes()).hexdigest(),
                                                   path.stat().st_mtime_ns)
     return state
+
+
+def bench_pipeline():
+    """workflow/scripts/bench_pipeline.py as a module (a script, not part of the package)."""
+    import importlib.util
+
+    path = REPO / "workflow" / "scripts" / "bench_pipeline.py"
+    spec = importlib.util.spec_from_file_location("bench_pipeline", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    return bench

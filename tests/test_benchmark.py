@@ -1,6 +1,7 @@
 """The benchmark's accuracy claims (timings are reported by the pipeline, never asserted here)."""
 
 import pytest
+from repo_copy import bench_pipeline
 
 from grainbreak.generated.loader import load_module
 from grainbreak.model import parameters as params
@@ -33,25 +34,13 @@ def test_fixed_step_error_respects_the_first_order_bound(cfg, f64_py):
     assert any(k.startswith("slip") or k.startswith("rolling") for k in out["events"])
 
 
-def _bench_pipeline():
-    """workflow/scripts/bench_pipeline.py as a module (a script, not part of the package)."""
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[1] / "workflow" / "scripts" / "bench_pipeline.py"
-    spec = importlib.util.spec_from_file_location("bench_pipeline", path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    return bench
-
-
 def test_the_no_op_floor_of_the_pipeline_benchmark_is_a_built_one_rule_workflow(tmp_path):
     """bench_pipeline.py compares our no-op with that of a one-rule workflow (Snakemake's own start-up):
     that workflow is built, so its run does nothing, as ours does."""
     import subprocess
     import sys
 
-    bench = _bench_pipeline()
+    bench = bench_pipeline()
     one = bench.one_rule_workflow(tmp_path)
     assert (one / "one.txt").exists()
     r = subprocess.run([sys.executable, "-m", "snakemake", "-j1", "-n"], cwd=one, capture_output=True, text=True)
@@ -67,7 +56,7 @@ def test_the_pipeline_benchmark_accounts_for_every_core_second_of_the_machine():
     import sys
     import time
 
-    bench = _bench_pipeline()
+    bench = bench_pipeline()
     if bench.cpu_accounts() is None:
         pytest.skip("no /proc/stat")
     with open("/proc/stat") as fh:
@@ -100,7 +89,7 @@ def test_the_no_op_phases_are_timed_in_snakemakes_own_run(tmp_path, monkeypatch)
 
     for k, v in no_cluster_env(str(tmp_path / "slurm")).items():  # as bench_pipeline.py's main does
         monkeypatch.setenv(k, v)
-    bench = _bench_pipeline()
+    bench = bench_pipeline()
     wf = tmp_path / "wf"
     (wf / "rules").mkdir(parents=True)
     (wf / "Snakefile").write_text('include: "rules/one.smk"\n\nrule all:\n    input:\n        "one.txt",\n')

@@ -208,16 +208,14 @@ def job_name(rule, wildcards):
     return rule + "".join(f"[{k}={v}]" for k, v in sorted(wildcards.items()))
 
 
-def dag(cwd):
-    """The jobs of a full build and their dependencies: {job: [jobs it needs]}, from the jobs a dry run
-    of everything lists (rule, wildcards, input and output files)."""
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--forceall", "-n"], cwd=cwd, capture_output=True,
-                       text=True, check=True)
+def dry_run_jobs(output):
+    """The jobs a dry run lists: [{rule, wildcards, input, output, priority}] (Snakemake names a job's
+    priority when it is not 0)."""
     jobs, cur = [], None
-    for line in r.stdout.splitlines():
+    for line in output.splitlines():
         head = re.match(r"^(?:local)?rule (\w+):\s*$", line)
         if head:
-            cur = {"rule": head.group(1), "input": [], "output": [], "wildcards": {}}
+            cur = {"rule": head.group(1), "input": [], "output": [], "wildcards": {}, "priority": 0}
             jobs.append(cur)
         elif cur is not None and line.startswith("    "):
             key, _, value = line.strip().partition(": ")
@@ -225,9 +223,25 @@ def dag(cwd):
                 cur[key] = [f.strip() for f in value.split(",")]
             elif key == "wildcards":
                 cur["wildcards"] = dict(w.strip().split("=", 1) for w in value.split(","))
+            elif key == "priority":
+                cur["priority"] = int(value)
+    return jobs
+
+
+def dependencies(jobs):
+    """{job: [jobs it needs]} of the jobs of a dry run (dry_run_jobs): a job needs the jobs that make its
+    input files."""
     made_by = {f: job_name(j["rule"], j["wildcards"]) for j in jobs for f in j["output"]}
     return {job_name(j["rule"], j["wildcards"]): sorted({made_by[f] for f in j["input"] if f in made_by})
             for j in jobs}
+
+
+def dag(cwd):
+    """The jobs of a full build and their dependencies: {job: [jobs it needs]}, from the jobs a dry run
+    of everything lists (rule, wildcards, input and output files)."""
+    r = subprocess.run([sys.executable, "-m", "snakemake", "--forceall", "-n"], cwd=cwd, capture_output=True,
+                       text=True, check=True)
+    return dependencies(dry_run_jobs(r.stdout))
 
 
 def critical_path(needs, wall):
