@@ -109,3 +109,43 @@ def test_the_workflow_registers_it():
     text = (REPO / "workflow/rules/common.smk").read_text()
     assert "from grainbreak.core.selection import greedy_selection" in text
     assert "    rate_limit_off(workflow)\n    greedy_selection(workflow)" in text
+
+
+def test_what_the_report_and_the_notebook_wait_for_comes_before_every_other_job(tmp_path):
+    """The priorities of the workflow's rules, against its DAG (a dry run of a cold build): every job
+    the errata report or the notebook waits for, however indirectly, has a higher priority than every
+    job neither waits for and that does not wait for them (the fit, the studies, the captions), so that
+    the cold build's critical path (derivation -> equation check -> report -> notebook) never waits for
+    a core while those run; and a chunked study's chunks start before its merge's fellow merges."""
+    from repo_copy import bench_pipeline, copy_repo, snakemake
+
+    work = copy_repo(tmp_path / "repo")
+    r = snakemake(work, "--forceall", "-n")
+    assert r.returncode == 0, r.output[-3000:]
+    # the dry run's jobs and their dependencies as the pipeline benchmark reads them for its critical path
+    bench = bench_pipeline()
+    jobs = {bench.job_name(j["rule"], j["wildcards"]): j for j in bench.dry_run_jobs(r.stdout) if j["rule"] != "all"}
+    needs = bench.dependencies(jobs.values())
+
+    def upstream(names):
+        seen, todo = set(), list(names)
+        while todo:
+            for m in needs[todo.pop()]:
+                if m not in seen:
+                    seen.add(m)
+                    todo.append(m)
+        return seen
+
+    ends = {n for n, j in jobs.items() if j["rule"] in ("errata_report", "notebook")}
+    waited_for = upstream(ends) | ends
+    after = {n for n in jobs if ends & upstream([n])} - waited_for
+    others = set(jobs) - waited_for - after
+    rules = lambda ns: {jobs[n]["rule"] for n in ns}  # noqa: E731
+    assert {"derive", "check_equations", "stress_test", "dem_run", "fig5", "model_entries"} <= rules(waited_for)
+    assert {"study_chunk", "study_merge", "fit"} <= rules(others) and "site" in rules(after)
+    low = max(jobs[n]["priority"] for n in others)
+    assert min(jobs[n]["priority"] for n in waited_for) > low, sorted(
+        (jobs[n]["priority"], n) for n in waited_for | others)
+    chunk = {j["priority"] for j in jobs.values() if j["rule"] == "study_chunk"}
+    merge = {j["priority"] for j in jobs.values() if j["rule"] == "study_merge"}
+    assert chunk and merge and min(chunk) > max(merge)

@@ -50,6 +50,7 @@ rule stress_test:
         "results/logs/stress_test.log",
     benchmark:
         "results/benchmarks/rules/stress_test.tsv"
+    priority: 9  # the errata report reads it: ready when the equation check ends
     conda:
         "../envs/grainbreak.yaml"
     threads: 1 if config["benchmarks"]["stress_test_n"] <= STRESS_TEST_ONE_CORE_N else 2

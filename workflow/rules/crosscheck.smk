@@ -16,6 +16,7 @@ rule dem_run:
         "results/benchmarks/rules/dem_run_{pset}.tsv"
     wildcard_constraints:
         pset=PAPER_SETS_RE,
+    priority: 5  # Fig. 5 draws it, and the notebook shows Fig. 5
     conda:
         "../envs/grainbreak.yaml"
     resources:

@@ -33,6 +33,7 @@ rule check_claims:
         "results/logs/check_claims.log",
     benchmark:
         "results/benchmarks/rules/check_claims.tsv"
+    priority: 9  # the errata report reads it: ready when the equation check ends
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -54,6 +55,7 @@ rule model_entries:
         "results/logs/model_entries.log",
     benchmark:
         "results/benchmarks/rules/model_entries.tsv"
+    priority: 9  # the errata report reads it: ready when the equation check ends
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -96,6 +98,7 @@ rule errata_report:
         "results/logs/errata_report.log",
     benchmark:
         "results/benchmarks/rules/errata_report.tsv"
+    priority: 10  # on the critical path of a cold build (check_equations -> report -> notebook)
     conda:
         "../envs/grainbreak.yaml"
     params:

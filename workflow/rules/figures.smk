@@ -10,6 +10,7 @@ rule fig5_data:
         "results/logs/fig5_data.log",
     benchmark:
         "results/benchmarks/rules/fig5_data.tsv"
+    priority: 9  # the errata report reads it: ready when the equation check ends (a cold build's critical path)
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -40,6 +41,7 @@ rule fig5:
         "results/logs/fig5.log",
     benchmark:
         "results/benchmarks/rules/fig5.tsv"
+    priority: 5  # the notebook shows it: drawn before the studies and the stress test
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -61,6 +63,7 @@ rule sec3_data:
         "results/benchmarks/rules/sec3_data_{fig}.tsv"
     wildcard_constraints:
         fig="fig6|fig7",
+    priority: 9  # the errata report reads it: ready when the equation check ends
     conda:
         "../envs/grainbreak.yaml"
     params:
@@ -92,6 +95,7 @@ rule fig6:
         "results/logs/fig6.log",
     benchmark:
         "results/benchmarks/rules/fig6.tsv"
+    priority: 5  # the notebook shows it: drawn before the studies and the stress test
     conda:
         "../envs/grainbreak.yaml"
     script:
@@ -112,6 +116,7 @@ rule fig7:
         "results/logs/fig7.log",
     benchmark:
         "results/benchmarks/rules/fig7.tsv"
+    priority: 5  # the notebook shows it: drawn before the studies and the stress test
     conda:
         "../envs/grainbreak.yaml"
     script:

@@ -15,6 +15,7 @@ rule notebook:
         "results/logs/notebook.log",
     benchmark:
         "results/benchmarks/rules/notebook.tsv"
+    priority: 10  # on the critical path of a cold build (the report -> notebook -> site)
     conda:
         "../envs/grainbreak.yaml"
     script:

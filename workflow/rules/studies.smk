@@ -14,6 +14,13 @@ rule study_chunk:
         "results/benchmarks/rules/studies/{study}_{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
+    # the studies come after every job the report and the notebook wait for (priorities 5-20), so they
+    # fill the cores at the end of a cold build.  The chunks first among them: a chunked study's merge
+    # waits for its chunks, and then (the merges all have the default priority) it is the first merge
+    # to start, as Snakemake starts the job with the largest input first; the merges that evaluate their
+    # whole study (one chunk) fill the end.  Measured: a merge of chunks started last left a core idle
+    # for its whole run, about 3 s of a cold build (README, "Build speed")
+    priority: 1
     conda:
         "../envs/grainbreak.yaml"
     resources:
@@ -47,10 +54,6 @@ rule study_merge:
         "results/logs/studies/{study}_merge.log",
     benchmark:
         "results/benchmarks/rules/studies/{study}_merge.tsv"
-    # only the page shows the studies: their merges fill the cores at the end of a cold build.  The
-    # chunks keep the default priority, so that a chunked study's merge is ready with the others and
-    # is not the build's last job (measured: about 1 s of a cold build with one core idle)
-    priority: -1
     conda:
         "../envs/grainbreak.yaml"
     resources:
