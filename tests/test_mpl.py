@@ -182,3 +182,87 @@ def test_tight_layout_is_matplotlibs_own_when_matplotlib_does_not_reach_the_box_
         pass
     assert matplotlib._tight_layout.martist is matplotlib.artist
     mpl.plt.close(fig)
+
+
+def test_each_axis_computes_its_ticks_once_per_draw_and_the_layout_and_the_files_are_matplotlibs(tmp_path,
+                                                                                                   monkeypatch):
+    """In a layout and in each draw matplotlib computes an axis's ticks (and its tick labels' boxes) up to
+    four times, for nothing that changed in between; grainbreak's tight_layout and save compute them once
+    per axis for the layout and once per file, and give the same subplot parameters and the same bytes."""
+    import contextlib
+
+    import matplotlib.axis
+
+    from grainbreak.outputs import mpl
+
+    real = vars(matplotlib.axis.Axis)["_update_ticks"]
+    asked = []
+
+    def counted(self):
+        asked.append(self)
+        return real(self)
+
+    monkeypatch.setattr(matplotlib.axis.Axis, "_update_ticks", counted)
+    out = {}
+    for kind in ("once", "plain"):
+        if kind == "plain":
+            monkeypatch.setattr(mpl, "_ticks_once", lambda axis_class=None: contextlib.nullcontext())
+        asked.clear()
+        fig = _layout_figure("memo")
+        layout = [asked.count(a) for a in dict.fromkeys(asked)]
+        pars = [getattr(fig.subplotpars, k) for k in ("left", "bottom", "right", "top", "wspace", "hspace")]
+        asked.clear()
+        (tmp_path / kind).mkdir()
+        mpl.save(fig, str(tmp_path / kind / "f.pdf"), str(tmp_path / kind / "f.png"), dpi=80)
+        saved = [asked.count(a) for a in dict.fromkeys(asked)]
+        out[kind] = {"layout": sorted(set(layout)), "save": sorted(set(saved)), "axes": len(layout), "pars": pars}
+        assert vars(matplotlib.axis.Axis)["_update_ticks"] is counted  # given back
+        assert "draw" not in vars(fig)
+    assert out["once"]["axes"] == out["plain"]["axes"] >= 10  # both axes of 4 Axes, and the colorbar's
+    assert out["once"]["layout"] == [1] and out["once"]["save"] == [2]  # once in the layout, once per file
+    assert max(out["plain"]["layout"]) >= 3 and max(out["plain"]["save"]) >= 6  # matplotlib's own
+    assert out["once"]["pars"] == out["plain"]["pars"]
+    for name in ("f.pdf", "f.png"):
+        a, b = (tmp_path / "plain" / name).read_bytes(), (tmp_path / "once" / name).read_bytes()
+        assert len(a) > 1000 and a == b, name
+
+
+def test_what_the_ticks_memo_remembers_lasts_one_draw_and_nothing_is_rebound_on_another_matplotlib(tmp_path):
+    """A figure changed between two draws inside save's block is drawn as changed (each draw has its
+    memo of its own); the methods are given back after an error; a class that does not define both
+    methods itself is left alone."""
+    import contextlib
+
+    import matplotlib.axis
+    import pytest
+
+    from grainbreak.outputs import mpl
+
+    def draw_twice(folder, memo):
+        fig, ax = mpl.plt.subplots(figsize=(3, 2))
+        ax.plot([0, 10], [0, 1e5])
+        ax.set_title("t")
+        folder.mkdir()
+        with mpl._each_draw_ticks_once(fig) if memo else contextlib.nullcontext():
+            fig.savefig(folder / "a.png", dpi=50)
+            ax.set_xlim(0, 1000)  # other ticks, other labels
+            fig.savefig(folder / "b.png", dpi=50)
+        mpl.plt.close(fig)
+        return [(folder / n).read_bytes() for n in ("a.png", "b.png")]
+
+    memo, plain = draw_twice(tmp_path / "memo", True), draw_twice(tmp_path / "plain", False)
+    assert memo == plain and memo[0] != memo[1]
+    real = {n: vars(matplotlib.axis.Axis)[n] for n in mpl.TICK_METHODS}
+    with pytest.raises(RuntimeError), mpl._ticks_once():
+        assert all(vars(matplotlib.axis.Axis)[n] is not real[n] for n in mpl.TICK_METHODS)
+        raise RuntimeError
+    assert {n: vars(matplotlib.axis.Axis)[n] for n in mpl.TICK_METHODS} == real
+
+    class Other:
+        def _update_ticks(self):
+            return []
+
+    before = dict(vars(Other))
+    with mpl._ticks_once(Other):
+        assert dict(vars(Other)) == before
+    assert dict(vars(Other)) == before
