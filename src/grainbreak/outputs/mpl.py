@@ -85,9 +85,9 @@ def _ticks_once(axis_class=None):
     and no limit changes, so each later call gets what the first computed.  The block must not span a
     change of the figure (its size, a layout applied, an artist added): ``save`` opens one block per
     draw of the figure, ``tight_layout`` one for its layout.  Measured: Fig. 6 drawn and saved in a
-    fresh interpreter took 3.03-3.23 s of CPU against 3.51-3.59 s without (three alternating runs, on a
-    host where the reference workload of workflow/scripts/bench_pipeline.py took 1.8-1.9 s), and every
-    figure of a clean build is the same bytes (tests/test_mpl.py; the manifest).  With a matplotlib
+    fresh interpreter took 3.06-3.43 s of CPU against 3.44-4.01 s without (three alternating runs, on a
+    host where the reference workload of workflow/scripts/bench_pipeline.py took 1.8-2.6 s in that
+    hour), and every figure of a clean build is the same bytes (tests/test_mpl.py; the manifest).  With a matplotlib
     whose Axis does not define both methods itself nothing is rebound.
     """
     import matplotlib.axis
