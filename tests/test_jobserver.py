@@ -654,3 +654,87 @@ def test_the_server_imports_sympy_with_the_jobs_cache_size_and_its_forks_have_it
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+# what a job prints about its grainbreak module: the server's compiled code served, and the module as it is
+PROBE_CODE = f"""import json, sys
+sys.path.insert(0, {str(SRC)!r})
+from grainbreak.core import jobserver
+jobserver.delegate(1)
+import importlib.machinery
+served = getattr(importlib.machinery.SourceFileLoader.source_to_code, "cache", None)
+import grainbreak.model.geometry as geometry
+print(json.dumps({{"forked": jobserver.forked(), "hits": served.hits if served else None,
+                  "file": geometry.__file__, "disc_count": len(geometry.DISC_CENTRES)}}))
+"""
+
+
+def test_a_forked_job_runs_the_servers_compiled_sources_which_are_what_it_would_compile(tmp_path, server):
+    """Between jobs the server compiles grainbreak's sources (forkserver.CodeCache); a job forked after
+    that imports its grainbreak modules from those code objects instead of compiling them again -- and
+    each is what a compile of the same file gives, byte for byte in marshal's form (version 2: no
+    back-references, the file name included)."""
+    import marshal
+
+    from grainbreak.core.forkserver import CodeCache
+
+    script = tmp_path / "probe.py"
+    script.write_text(PROBE_CODE)
+    env = {**os.environ, jobserver.SOCKET_ENV: str(server.path), "PYTHONDONTWRITEBYTECODE": "1"}
+
+    def probe():
+        r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
+        assert r.returncode == 0, r.stderr
+        return json.loads(r.stdout)
+
+    assert _wait(lambda: (probe()["hits"] or 0) > 0, timeout=30), "no job got the server's compiled sources"
+    got = probe()
+    assert got["forked"] is True and got["file"] == str(SRC / "grainbreak" / "model" / "geometry.py")
+    import grainbreak.model.geometry as geometry
+
+    assert got["disc_count"] == len(geometry.DISC_CENTRES) == 6
+    cache = CodeCache()
+    assert cache.precompile(SRC / "grainbreak") > 50
+    for path, (data, code) in cache.codes.items():
+        assert marshal.dumps(code, 2) == marshal.dumps(compile(data, path, "exec", dont_inherit=True), 2), path
+
+
+def test_the_code_cache_serves_the_same_file_only_and_is_undone(tmp_path):
+    """The kept code object for the same path and bytes; an edited file, another path or another
+    optimization level compiled as before; the loader given back as it was."""
+    import importlib.machinery
+    import importlib.util
+
+    from grainbreak.core.forkserver import CodeCache
+
+    class Loader(importlib.machinery.SourceFileLoader):
+        pass
+
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    mod = pkg / "m.py"
+    mod.write_text("VALUE = 1\n")
+    cache = CodeCache()
+    assert cache.precompile(pkg) == 1 and cache.precompile(pkg) == 0  # kept: not compiled again
+
+    def load():
+        spec = importlib.util.spec_from_file_location("m_probe", str(mod), loader=Loader("m_probe", str(mod)))
+        m = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(m)
+        return m
+
+    undo = cache.install(Loader)
+    try:
+        assert load().VALUE == 1 and cache.hits == 1
+        mod.write_text("VALUE = 2\n")  # edited after it was compiled: compiled from the file
+        assert load().VALUE == 2 and cache.hits == 1
+        data = mod.read_bytes()
+        assert cache.precompile(pkg) == 1 and load().VALUE == 2 and cache.hits == 2
+        loader = Loader("m_probe", str(mod))
+        loader.source_to_code(data, str(mod), _optimize=2)  # another level: not served
+        loader.source_to_code(data, str(tmp_path / "elsewhere.py"))  # another path: not served
+        assert cache.hits == 2
+    finally:
+        undo()
+    assert "source_to_code" not in Loader.__dict__
+    assert load().VALUE == 2 and cache.hits == 2

@@ -1,5 +1,6 @@
 """The job server's own side (grainbreak.core.jobserver says what it is for and how a run uses it):
-the process that listens on its socket, imports PRELOAD once and forks each job it is handed.  The
+the process that listens on its socket, imports PRELOAD once, compiles grainbreak's sources once
+(CodeCache) and forks each job it is handed.  The
 workflow's side, which starts, adopts and stops it, is grainbreak.core.serverhooks.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); one thread, so that no lock is held at a fork.
@@ -8,6 +9,7 @@ Limits: Linux (fork, SCM_RIGHTS, prctl); one thread, so that no lock is held at 
 from __future__ import annotations
 
 import contextlib
+import functools
 import gc
 import importlib
 import json
@@ -22,7 +24,7 @@ import time
 from .jobs import TRACE_ENV, size_sympy_cache
 from .jobserver import HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, line, mark_forked
 
-__all__ = ["Server", "serve"]
+__all__ = ["CODE", "CodeCache", "Server", "serve"]
 
 def _pdeathsig(sig=signal.SIGKILL):
     """Have the kernel send this process `sig` when its parent dies (Linux; else nothing)."""
@@ -105,6 +107,90 @@ def _mathtext_parser():
 WARM_UPS = {"matplotlib.mathtext": _mathtext_parser}
 
 
+class CodeCache:
+    """grainbreak's sources compiled once, in the server, for every job it forks.
+
+    A job imports its grainbreak modules itself (its trace lists them against the rule's code inputs,
+    so the server imports none of them), and where no ``__pycache__`` file is read -- a fresh checkout,
+    PYTHONDONTWRITEBYTECODE set, as on this machine -- each job compiled each module anew: about 1.2 s
+    of sampled CPU in a cold build (py-spy, 2026-12-24), for the same few hundred kilobytes of source.
+    `precompile(folder)` compiles every ``.py`` file under `folder` as the import system would
+    (``compile(source, path, "exec", dont_inherit=True)``, the path as importlib spells it) and keeps
+    the code object with the source bytes; `install()` has importlib's SourceFileLoader return the kept
+    code object for the same path and the same bytes, and compile as before for anything else (another
+    file, an edited one, another optimization level).  The same source, file name and flags give the
+    same code object (tests/test_jobserver.py compares each kept one with a fresh compile, byte for byte
+    in marshal's form).  Nothing is written; where ``__pycache__`` files are used, importlib reads them
+    first, as before.
+    """
+
+    def __init__(self):
+        self.codes = {}  # path -> (source bytes, code object)
+        self.hits = 0
+
+    def precompile(self, folder):
+        """Compile each .py file under `folder` that is not kept yet or has changed; the number compiled."""
+        from importlib._bootstrap_external import _path_join
+
+        n = 0
+        for dirpath, dirnames, filenames in os.walk(folder):
+            dirnames[:] = sorted(d for d in dirnames if d != "__pycache__")
+            for name in sorted(filenames):
+                if not name.endswith(".py"):
+                    continue
+                path = _path_join(dirpath, name)
+                try:
+                    with open(path, "rb") as fh:
+                        data = fh.read()
+                    kept = self.codes.get(path)
+                    if kept is None or kept[0] != data:
+                        self.codes[path] = (data, compile(data, path, "exec", dont_inherit=True))
+                        n += 1
+                except (OSError, SyntaxError, ValueError):  # the job that imports it compiles it (and fails)
+                    self.codes.pop(path, None)
+        return n
+
+    def install(self, loader_class=None):
+        """SourceFileLoader.source_to_code (or `loader_class`'s) served from the kept code objects;
+        returns the function that undoes it."""
+        import importlib.machinery
+
+        cls = importlib.machinery.SourceFileLoader if loader_class is None else loader_class
+        own = cls.__dict__.get("source_to_code")
+        compile_ = cls.source_to_code
+        cache = self
+
+        def source_to_code(loader, data, path, *, _optimize=-1):
+            kept = cache.codes.get(path) if _optimize == -1 else None
+            if kept is not None and kept[0] == data:
+                cache.hits += 1
+                return kept[1]
+            return compile_(loader, data, path, _optimize=_optimize)
+
+        source_to_code.cache = cache  # where a fork finds its count of hits
+        cls.source_to_code = source_to_code
+
+        def undo():
+            if own is None:
+                del cls.source_to_code
+            else:
+                cls.source_to_code = own
+
+        return undo
+
+
+#: the server's CodeCache (its forks inherit it, and what it has kept by then)
+CODE = CodeCache()
+
+
+def _precompile_grainbreak():
+    """The server's step that compiles the grainbreak package it runs (CodeCache)."""
+    import grainbreak
+
+    for folder in grainbreak.__path__:
+        CODE.precompile(folder)
+
+
 class Server:
     """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
     a fork (the loop forks between its own steps)."""
@@ -129,6 +215,14 @@ class Server:
                 line(f"could not preload {name}: {exc}")
         # what is loaded now is left out of the forks' garbage collections (and so is not copied into
         # each of them by the collector's touching it): Python's advice for a server that forks
+        gc.collect()
+        gc.freeze()
+
+    def _precompile(self):
+        try:
+            _precompile_grainbreak()
+        except Exception as exc:  # nothing kept: each job compiles its modules, as without it
+            line(f"could not compile grainbreak's sources ahead: {exc}")
         gc.collect()
         gc.freeze()
 
@@ -166,7 +260,10 @@ class Server:
             self._record()
 
     def _serve(self, listener, first, later):
+        CODE.install()
         self._preload(first)
+        # between jobs: grainbreak's sources compiled (CodeCache), then the rest of PRELOAD
+        later = [self._precompile] + [functools.partial(self._preload, [name]) for name in later]
         wake_r, wake_w = os.pipe()
         os.set_blocking(wake_w, False)
         os.set_blocking(wake_r, False)
@@ -179,8 +276,8 @@ class Server:
             if self.unadopted_after and not self.forks and time.perf_counter() - self.t0 > self.unadopted_after:
                 return  # started early for a run that never came (serverhooks.start_early)
             events = sel.select(timeout=0 if later else 1.0)
-            if later and not events:  # no job waits: the next module
-                self._preload([later.pop(0)])
+            if later and not events:  # no job waits: the next step
+                later.pop(0)()
                 continue
             for key, _ in events:
                 if key.data == "accept":

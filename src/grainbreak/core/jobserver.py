@@ -17,8 +17,9 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     (a dry run) ends with its Snakemake, or after UNADOPTED_S seconds without a job.
   * The server listens on a Unix socket in a fresh private directory at once, imports the first
     modules of PRELOAD, FIRST_IMPORTS (what the first jobs of a cold build import), and then forks the
-    jobs that have connected meanwhile (they wait) and every later one; the rest of PRELOAD it imports
-    between jobs, one module at a time, while no job waits.  PRELOAD is third-party libraries only: no
+    jobs that have connected meanwhile (they wait) and every later one; between jobs, while no job
+    waits, it compiles grainbreak's sources, which its forks then do not compile again
+    (grainbreak.core.forkserver.CodeCache), and imports the rest of PRELOAD, one module at a time.  PRELOAD is third-party libraries only: no
     module of grainbreak but this one's package, which every job imports anyway, so a job's trace of the
     grainbreak modules it ran is what it was.
   * While the server runs, Snakemake writes one line before its preamble in each one-thread job's
