@@ -738,3 +738,39 @@ def test_the_code_cache_serves_the_same_file_only_and_is_undone(tmp_path):
         undo()
     assert "source_to_code" not in Loader.__dict__
     assert load().VALUE == 2 and cache.hits == 2
+
+
+PROBE_DOCS = f"""import json, sys
+sys.path.insert(0, {str(SRC)!r})
+from grainbreak.core import jobserver
+jobserver.delegate(1)
+preloaded = "matplotlib.lines" in sys.modules
+from matplotlib.lines import Line2D
+print(json.dumps({{"forked": jobserver.forked(), "preloaded": preloaded, "doc": Line2D.set.__doc__}}))
+"""
+
+
+def test_the_server_imports_matplotlib_as_a_job_does_without_property_lists(tmp_path):
+    """The server's matplotlib, which its forks start with, has the property lists of its docstrings left
+    out, as a job's own import does (grainbreak.outputs.mpl); the server's own process is no job."""
+    from grainbreak.core.jobs import NO_PROPERTY_LIST
+
+    folder = tmp_path / "s"
+    folder.mkdir()
+    path = folder / "socket"
+    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
+            f"Server({str(path)!r}, os.getppid()).run(preload=('json', 'matplotlib', 'matplotlib.pyplot'), first=3)")
+    proc = subprocess.Popen([sys.executable, "-c", code])
+    try:
+        assert _wait(path.exists), "the server's socket did not appear"
+        script = tmp_path / "probe.py"
+        script.write_text(PROBE_DOCS)
+        env = {**os.environ, jobserver.SOCKET_ENV: str(path)}
+        r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
+        assert r.returncode == 0, r.stderr
+        got = json.loads(r.stdout)
+        assert got["forked"] is True and got["preloaded"] is True
+        assert NO_PROPERTY_LIST in got["doc"] and "linewidth" not in got["doc"].split(NO_PROPERTY_LIST)[-1]
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)

@@ -21,7 +21,7 @@ import struct
 import sys
 import time
 
-from .jobs import TRACE_ENV, size_sympy_cache
+from .jobs import TRACE_ENV, no_property_lists, size_sympy_cache
 from .jobserver import HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, line, mark_forked
 
 __all__ = ["CODE", "CodeCache", "Server", "serve"]
@@ -105,6 +105,9 @@ def _mathtext_parser():
 
 #: what the server does right after importing a module of PRELOAD, so that its forks start with it done
 WARM_UPS = {"matplotlib.mathtext": _mathtext_parser}
+#: what it does before importing one: matplotlib as a job imports it, without the property lists of its
+#: docstrings (grainbreak.outputs.mpl)
+BEFORE = {"matplotlib": no_property_lists}
 
 
 class CodeCache:
@@ -208,6 +211,8 @@ class Server:
     def _preload(self, names):
         for name in names:
             try:
+                if name in BEFORE and name not in sys.modules:
+                    BEFORE[name]()
                 importlib.import_module(name)
                 if name in WARM_UPS:
                     WARM_UPS[name]()

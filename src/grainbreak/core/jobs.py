@@ -27,7 +27,7 @@ import time
 from . import jobserver
 from .errors import GrainbreakError, report_line
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "size_sympy_cache", "start", "finish", "usage", "in_job",
+__all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "NO_PROPERTY_LIST", "no_property_lists", "size_sympy_cache", "start", "finish", "usage", "in_job",
            "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
@@ -106,6 +106,24 @@ def in_job() -> bool:
     builds artefacts and ends, where what only an interactive reader uses can be left out
     (grainbreak.outputs.mpl: the property lists of matplotlib's docstrings)."""
     return _IN_JOB
+
+
+#: what matplotlib.artist.kwdoc returns in a job (no_property_lists)
+NO_PROPERTY_LIST = "Properties: see matplotlib's documentation (not listed in a grainbreak job)."
+
+
+def _no_property_list(artist):
+    return NO_PROPERTY_LIST
+
+
+def no_property_lists():
+    """Have matplotlib leave the property lists out of its docstrings (grainbreak.outputs.mpl says why):
+    matplotlib.artist.kwdoc returns NO_PROPERTY_LIST.  Called before matplotlib defines its artist
+    classes -- by a job (grainbreak.outputs.mpl, when in_job()) and by the job server before it imports
+    matplotlib for its forks (grainbreak.core.forkserver) -- it reaches all of them."""
+    import matplotlib.artist
+
+    matplotlib.artist.kwdoc = _no_property_list
 
 
 def size_sympy_cache():

@@ -9,9 +9,10 @@ matplotlib.artist.kwdoc, which reads the docstring of every setter), and into th
 interpreter (medians of 10 alternating runs, on a host where the reference workload of
 workflow/scripts/bench_pipeline.py took 1.4-1.7 s), spent on help() texts that a job never shows.
 In a job kwdoc returns one line instead; the signatures of set() and everything drawn are unchanged
-(tests/test_mpl.py: the bytes of a figure with and without).  Elsewhere (an interactive session, the
-notebook's kernel) matplotlib is left as it is, and so it is in a job forked from the job server
-(grainbreak.core.jobserver), which imported matplotlib once, before any job, as it is.
+(tests/test_mpl.py: the bytes of a figure with and without).  The job server (grainbreak.core.jobserver),
+which imports matplotlib once for the jobs it forks, imports it the same way (0.85-0.88 s of CPU
+against 1.03-1.10 s for pyplot and its backends, five alternating runs, 2026-12-24).  Elsewhere (an
+interactive session, the notebook's kernel) matplotlib is left as it is.
 """
 
 from __future__ import annotations
@@ -20,26 +21,16 @@ import contextlib
 
 import matplotlib
 
-from ..core.jobs import in_job
+from ..core.jobs import NO_PROPERTY_LIST, in_job, no_property_lists
 
 matplotlib.use("Agg")
 
-#: what matplotlib.artist.kwdoc returns in a job
-NO_PROPERTY_LIST = "Properties: see matplotlib's documentation (not listed in a grainbreak job)."
-
-
-def _no_property_list(artist):
-    return NO_PROPERTY_LIST
-
-
 if in_job():
-    import matplotlib.artist  # noqa: E402  (before any of its subclasses is defined)
-
-    matplotlib.artist.kwdoc = _no_property_list
+    no_property_lists()  # before any of matplotlib's artist classes is defined
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-__all__ = ["plt", "save", "tight_layout"]
+__all__ = ["NO_PROPERTY_LIST", "plt", "save", "tight_layout"]
 
 
 def _reproducible(fig):
