@@ -71,17 +71,26 @@ def _wait(cond, timeout=20.0):
     return False
 
 
-@pytest.fixture()
-def server(tmp_path):
-    """A job server (preloading only json, to be quick) at tmp_path/s/socket, child of this process."""
+def _start_server(tmp_path, run_args="preload=('json',)", path_first=()):
+    """A job server at tmp_path/s/socket, child of this process, started with Server.run(<run_args>)
+    and with `path_first` before the checkout's src on its sys.path; once its socket is there."""
     folder = tmp_path / "s"
     folder.mkdir()
     path = folder / "socket"
-    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
-            f"Server({str(path)!r}, os.getppid()).run(preload=('json',))")
+    code = (f"import os, sys; sys.path[:0] = {[str(SRC), *map(str, path_first)]!r}; "
+            "from grainbreak.core.forkserver import Server; "
+            f"Server({str(path)!r}, os.getppid()).run({run_args})")
     proc = subprocess.Popen([sys.executable, "-c", code])
     assert _wait(path.exists), "the server's socket did not appear"
-    yield SimpleNamespace(proc=proc, path=path, folder=folder)
+    return SimpleNamespace(proc=proc, path=path, folder=folder)
+
+
+@pytest.fixture()
+def server(tmp_path):
+    """A job server (preloading only json, to be quick) at tmp_path/s/socket, child of this process."""
+    srv = _start_server(tmp_path)
+    proc = srv.proc
+    yield srv
     if proc.poll() is None:
         proc.terminate()
         proc.wait(timeout=10)
@@ -224,15 +233,9 @@ def test_a_job_that_comes_while_the_server_imports_waits_for_its_first_modules(t
     mods.mkdir()
     (mods / "slow_first.py").write_text(SLOW.format(s=1.0))
     (mods / "slow_later.py").write_text(SLOW.format(s=1.0))
-    folder = tmp_path / "s"
-    folder.mkdir()
-    path = folder / "socket"
-    code = (f"import os, sys; sys.path[:0] = [{str(SRC)!r}, {str(mods)!r}]; "
-            "from grainbreak.core.forkserver import Server; "
-            f"Server({str(path)!r}, os.getppid()).run(preload=('json', 'slow_first', 'slow_later'), first=2)")
-    proc = subprocess.Popen([sys.executable, "-c", code])
+    srv = _start_server(tmp_path, "preload=('json', 'slow_first', 'slow_later'), first=2", path_first=[mods])
+    proc, path, folder = srv.proc, srv.path, srv.folder
     try:
-        assert _wait(path.exists), "the server's socket did not appear"
         script = tmp_path / "probe.py"
         script.write_text(PROBE_MODULES)
         env = {**os.environ, jobserver.SOCKET_ENV: str(path)}
@@ -755,14 +758,9 @@ def test_the_server_imports_matplotlib_as_a_job_does_without_property_lists(tmp_
     out, as a job's own import does (grainbreak.outputs.mpl); the server's own process is no job."""
     from grainbreak.core.jobs import NO_PROPERTY_LIST
 
-    folder = tmp_path / "s"
-    folder.mkdir()
-    path = folder / "socket"
-    code = (f"import os, sys; sys.path.insert(0, {str(SRC)!r}); from grainbreak.core.forkserver import Server; "
-            f"Server({str(path)!r}, os.getppid()).run(preload=('json', 'matplotlib', 'matplotlib.pyplot'), first=3)")
-    proc = subprocess.Popen([sys.executable, "-c", code])
+    srv = _start_server(tmp_path, "preload=('json', 'matplotlib', 'matplotlib.pyplot'), first=3")
+    proc, path = srv.proc, srv.path
     try:
-        assert _wait(path.exists), "the server's socket did not appear"
         script = tmp_path / "probe.py"
         script.write_text(PROBE_DOCS)
         env = {**os.environ, jobserver.SOCKET_ENV: str(path)}
