@@ -256,9 +256,9 @@ def test_a_job_that_comes_while_the_server_imports_waits_for_its_first_modules(t
 
 
 def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_other(monkeypatch):
-    """start_early (the workflow, while it is read, for a cold build) starts a server no job is sent to;
-    onstart's start_server adopts it (same process, SOCKET_ENV now set) when the run is one for a server,
-    and stops it when not."""
+    """start_early (the workflow, while it is read) starts a server no job is sent to; onstart's
+    start_server adopts it (same process, SOCKET_ENV now set) when the run is a local one of
+    EARLY_MIN_JOBS jobs or more, fewer than MIN_JOBS, and stops it when not."""
     monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
     monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
@@ -284,12 +284,36 @@ def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_oth
         assert not os.path.exists(os.path.dirname(early.path))
     finally:
         handle.stop()
-    for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(jobserver.MIN_JOBS - 1), deployment_settings=none),
+    # a run of fewer than MIN_JOBS jobs adopts a server started early (its imports are made): an edit
+    early = serverhooks.start_early(str(SRC), argv=[])
+    handle = serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(serverhooks.EARLY_MIN_JOBS),
+                                                      deployment_settings=none), str(SRC), early=early)
+    try:
+        assert handle is not None and handle.proc is early.proc and os.environ[jobserver.SOCKET_ENV] == early.path
+    finally:
+        handle.stop()
+    for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(serverhooks.EARLY_MIN_JOBS - 1), deployment_settings=none),
                      SimpleNamespace(local_exec=False, dag=_Dag(30), deployment_settings=none)):
         early = serverhooks.start_early(str(SRC), argv=[])
         assert serverhooks.start_server(workflow, str(SRC), early=early) is None
         assert early.proc.returncode is not None and jobserver.SOCKET_ENV not in os.environ
         assert _wait(lambda: not os.path.exists(os.path.dirname(early.path)))
+
+
+def test_a_server_stopped_while_it_imports_stops_at_once(tmp_path):
+    """SIGTERM while the server imports (a no-op's early server when Snakemake ends, a run's at its end)
+    ends the import under way: the server does not first finish a module that takes 30 s, and it
+    removes its socket as when stopped between jobs."""
+    mods = tmp_path / "mods"
+    mods.mkdir()
+    (mods / "slow_first.py").write_text(SLOW.format(s=30.0))
+    srv = _start_server(tmp_path, "preload=('json', 'slow_first'), first=2", path_first=[mods])
+    time.sleep(0.5)  # inside slow_first's import
+    t0 = time.monotonic()
+    srv.proc.terminate()
+    srv.proc.wait(timeout=20)
+    assert time.monotonic() - t0 < 10
+    assert srv.proc.returncode == 0 and not srv.folder.exists()
 
 
 def test_an_early_server_that_no_run_adopts_ends_by_itself(tmp_path):

@@ -20,15 +20,14 @@ rule derive:
         "../scripts/derive.py"
 
 
-# A cold build (no derivation artefact yet): the job server starts now, while Snakemake reads the rest of
-# the workflow and builds the DAG, so that it has imported what the first jobs import (derive's and the
-# printed closed form's sympy) by the time they start; onstart adopts it when the run is one for a
-# server, and stops it otherwise (grainbreak.core.serverhooks.start_early).  Not for a no-op: the file is
-# there.
-if not os.path.exists(rules.derive.output.json):
-    from grainbreak.core.serverhooks import start_early
+# The job server starts now, while Snakemake reads the rest of the workflow and builds the DAG, so that
+# it has imported what the first jobs import (sympy, for derive in a cold build and for the equation
+# check after an edit) by the time they start; onstart adopts it when the run has a job for it, and
+# stops it otherwise; a no-op never reaches onstart, and the server ends with Snakemake.  Not for a
+# command that runs no job (a dry run, --lint, ...: grainbreak.core.serverhooks.start_early).
+from grainbreak.core.serverhooks import start_early
 
-    EARLY_SERVER.append(start_early(SRC))
+EARLY_SERVER.append(start_early(SRC))
 
 
 rule codegen:

@@ -194,6 +194,10 @@ def _precompile_grainbreak():
         CODE.precompile(folder)
 
 
+class _Stopped(BaseException):
+    """SIGTERM while the server imports (its preload, its precompile): stop now, not after the import."""
+
+
 class Server:
     """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
     a fork (the loop forks between its own steps)."""
@@ -202,13 +206,34 @@ class Server:
         self.path, self.parent, self.unadopted_after = path, parent, unadopted_after
         self.jobs = {}  # pid -> connection
         self.stopping = False
+        self.importing = False  # in _preload or _precompile: SIGTERM ends them at once
         self.t0 = time.perf_counter()
         self.forks = 0
 
     def _stop(self, sig, frame):
         self.stopping = True
+        if self.importing:  # a stop does not wait for the import under way (_Stopped ends it)
+            raise _Stopped
 
     def _preload(self, names):
+        with self._importing():
+            self._import(names)
+        # what is loaded now is left out of the forks' garbage collections (and so is not copied into
+        # each of them by the collector's touching it): Python's advice for a server that forks
+        gc.collect()
+        gc.freeze()
+
+    @contextlib.contextmanager
+    def _importing(self):
+        if self.stopping:
+            raise _Stopped
+        self.importing = True
+        try:
+            yield
+        finally:
+            self.importing = False
+
+    def _import(self, names):
         for name in names:
             try:
                 if name in BEFORE and name not in sys.modules:
@@ -218,14 +243,11 @@ class Server:
                     WARM_UPS[name]()
             except Exception as exc:  # a library missing here is imported by the job that needs it
                 line(f"could not preload {name}: {exc}")
-        # what is loaded now is left out of the forks' garbage collections (and so is not copied into
-        # each of them by the collector's touching it): Python's advice for a server that forks
-        gc.collect()
-        gc.freeze()
 
     def _precompile(self):
         try:
-            _precompile_grainbreak()
+            with self._importing():
+                _precompile_grainbreak()
         except Exception as exc:  # nothing kept: each job compiles its modules, as without it
             line(f"could not compile grainbreak's sources ahead: {exc}")
         gc.collect()
@@ -254,6 +276,8 @@ class Server:
             return
         try:
             self._serve(listener, list(preload[:first]), list(preload[first:]))
+        except _Stopped:  # stopped while it imported: it ends as when stopped between jobs
+            pass
         finally:
             for pid in list(self.jobs):
                 with contextlib.suppress(OSError):

@@ -21,7 +21,7 @@ from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
 
 __all__ = ["Handle", "start_early", "start_server", "runs_no_jobs", "remove_dead_sockets", "hand_over_first",
            "first_line", "sparse_benchmark", "SparseBenchmark", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX",
-           "STALE_S", "UNADOPTED_S"]
+           "STALE_S", "UNADOPTED_S", "EARLY_MIN_JOBS"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -265,27 +265,52 @@ def runs_no_jobs(argv) -> bool:
 
 
 def start_early(src, argv=None) -> Handle | None:
-    """Start a job server while Snakemake reads the workflow (workflow/rules/derivation.smk calls this when
-    the derivation artefact is missing: a cold build), so that it has imported what the first jobs need
-    by the time they start.  It is not the run's server yet: no job is sent to it (SOCKET_ENV is not
-    set) until `start_server` adopts it in onstart, which stops it instead when the run does not qualify.
-    Not when the command line says no job will run (`runs_no_jobs`; argv: sys.argv[1:] by default).  A
-    Snakemake that never reaches onstart (a dry run not seen as one, an error) leaves it: it ends when
-    Snakemake ends, or after UNADOPTED_S seconds without a job."""
-    if not _supported() or runs_no_jobs(sys.argv[1:] if argv is None else argv):
+    """Start a job server while Snakemake reads the workflow (workflow/rules/derivation.smk calls this for
+    every command that may run jobs), so that it has imported what the first jobs need by the time they
+    start: Snakemake reads the workflow on one core, the server imports on the other.  It is not the
+    run's server yet: no job is sent to it (SOCKET_ENV is not set) until `start_server` adopts it in
+    onstart, which stops it instead when the run does not qualify.  Not when the command line says no
+    job will run (`runs_no_jobs`; argv: sys.argv[1:] by default), nor with one usable CPU.  A Snakemake
+    that never reaches onstart (a no-op, a dry run not seen as one, an error) leaves it: it ends when
+    Snakemake ends (stopped, it stops an import under way), or after UNADOPTED_S seconds without a job."""
+    if not _supported() or runs_no_jobs(sys.argv[1:] if argv is None else argv) or _usable_cpus() < 2:
         return None
     spawned = _spawn(src, UNADOPTED_S)
     return None if spawned is None else Handle(*spawned)
 
 
+#: the fewest jobs of a run that adopts a server started early (Snakemake's count, as for MIN_JOBS: the
+#: target rule `all` is one of them).  Measured in a built copy on this 2-core
+#: machine (alternating runs, 2026-12-24, reference 1.7-2.1 s): an edit of one equation (6 jobs) had its
+#: report 4.01-4.24 s after the command with the early server against 4.55-4.87 s without (five pairs),
+#: and the whole run 7.9-8.4 s against 8.7-9.3 s; a run of one job (`-R manifest`: 2 with `all`) took
+#: 2.8-3.5 s adopting it against 2.3-2.7 s before (five pairs), and 2.6-3.5 s not adopting it (this
+#: threshold) against 2.4-2.5 s with GRAINBREAK_JOB_SERVER=0 (three pairs): the server's imports share
+#: the machine while the workflow is read.
+EARLY_MIN_JOBS = 3
+
+
+def _usable_cpus() -> int:
+    """The CPUs this process may run on: with one, a server started early would take it from Snakemake
+    (a no-op, which never uses the server, would wait for its imports)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
 def start_server(workflow, src, early=None) -> Handle | None:
     """Start the run's job server (Snakemake's onstart; module docstring), or None when it is not used;
-    `early`, a server from start_early, is adopted when the run qualifies and stopped when not."""
+    `early`, a server from start_early, is adopted when the run qualifies and stopped when not.  A run
+    qualifies with MIN_JOBS jobs or more, or with EARLY_MIN_JOBS when a server started early is there:
+    its imports were made while Snakemake read the workflow, beside it, and the run's jobs need not
+    import again what it has (an edit of one equation: 6 jobs)."""
+    alive = early is not None and early.proc.poll() is None
     if not (_supported() and getattr(workflow, "local_exec", False)
             # --use-conda, --use-apptainer, --use-envmodules: each job runs in the software stack its
             # rule names, not in a fork of this interpreter
             and not getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None)
-            and _needrun(workflow) >= MIN_JOBS):
+            and _needrun(workflow) >= (EARLY_MIN_JOBS if alive else MIN_JOBS)):
         if early is not None:
             early.stop()
         return None
