@@ -194,8 +194,9 @@ def _precompile_grainbreak():
         CODE.precompile(folder)
 
 
-class _Stopped(BaseException):
-    """SIGTERM while the server imports (its preload, its precompile): stop now, not after the import."""
+class _Stopped(SystemExit):
+    """SIGTERM while the server imports (its preload, its precompile): the server exits now, not after
+    the import (not an error: what passes `except Exception` in the import machinery and ours)."""
 
 
 class Server:
