@@ -256,8 +256,18 @@ ROBUSTNESS_SAMPLE = tuple(
 # (grainbreak.core.jobserver; GRAINBREAK_JOB_SERVER=0 runs each job in a fresh process); it is stopped
 # when the run ends, whether it succeeded or not.
 JOB_SERVER = []
-#: a server started while the workflow is read, for onstart to adopt (workflow/rules/derivation.smk)
+#: a server started while the workflow is read, for onstart to adopt
 EARLY_SERVER = []
+
+# The job server starts now, while Snakemake reads the rest of the workflow and builds the DAG, so that
+# it has imported what the first jobs import (sympy, for derive in a cold build and for the equation
+# check after an edit) by the time they start; onstart adopts it for a run of EARLY_MIN_JOBS jobs or
+# more, and stops it otherwise; a no-op never reaches onstart, and the server ends with Snakemake.  Not
+# for a command that runs no job (a dry run, --lint, ...) nor with one usable CPU
+# (grainbreak.core.serverhooks.start_early).
+from grainbreak.core.serverhooks import start_early
+
+EARLY_SERVER.append(start_early(SRC))
 
 
 def stop_job_server():

@@ -20,16 +20,6 @@ rule derive:
         "../scripts/derive.py"
 
 
-# The job server starts now, while Snakemake reads the rest of the workflow and builds the DAG, so that
-# it has imported what the first jobs import (sympy, for derive in a cold build and for the equation
-# check after an edit) by the time they start; onstart adopts it when the run has a job for it, and
-# stops it otherwise; a no-op never reaches onstart, and the server ends with Snakemake.  Not for a
-# command that runs no job (a dry run, --lint, ...: grainbreak.core.serverhooks.start_early).
-from grainbreak.core.serverhooks import start_early
-
-EARLY_SERVER.append(start_early(SRC))
-
-
 rule codegen:
     """Numerical code generated from the derivation artefact (numpy, and mpmath: the 50-digit
     reference), both from one common-subexpression pass.  Its own job so that the equation check, which

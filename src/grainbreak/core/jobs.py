@@ -27,8 +27,8 @@ import time
 from . import jobserver
 from .errors import GrainbreakError, report_line
 
-__all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "NO_PROPERTY_LIST", "no_property_lists", "size_sympy_cache", "start", "finish", "usage", "in_job",
-           "Recording", "one_line_errors"]
+__all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "NO_PROPERTY_LIST", "no_property_lists", "size_sympy_cache",
+           "start", "finish", "usage", "in_job", "Recording", "one_line_errors"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sympy's cache in a job: room for 100000 results per cached function instead of sympy's 1000.  The

@@ -10,10 +10,10 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
   * `onstart` (Snakemake calls it only when jobs are to run: not for a no-op or a dry run, not with
     --no-hooks) starts the server when the executor is local, the run has at least MIN_JOBS jobs and
     the environment does not set GRAINBREAK_JOB_SERVER=0, and puts its socket's path in SOCKET_ENV for
-    the jobs; `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).  For every
-    command that may run jobs (not a dry run, not with one usable CPU) the server is started earlier,
-    while Snakemake reads the workflow (grainbreak.core.serverhooks.start_early, from
-    workflow/rules/derivation.smk), and `onstart` adopts it for a run of EARLY_MIN_JOBS jobs or more
+    the jobs; `onsuccess`/`onerror` stop it and wait for it (its CPU time is Snakemake's child's).
+    For every command that may run jobs (not a dry run, not with one usable CPU) the server is started
+    earlier, while Snakemake reads the workflow (grainbreak.core.serverhooks.start_early, from
+    workflow/rules/common.smk), and `onstart` adopts it for a run of EARLY_MIN_JOBS jobs or more
     (an edit of one equation, whose check then starts with sympy imported), or stops it when the run is
     not one for a server; one that no onstart adopts (a no-op, a dry run) ends with its Snakemake,
     stopping the import under way, or after UNADOPTED_S seconds without a job.
@@ -21,8 +21,8 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     modules of PRELOAD, FIRST_IMPORTS (what the first jobs of a cold build import), and then forks the
     jobs that have connected meanwhile (they wait) and every later one; between jobs, while no job
     waits, it compiles grainbreak's sources, which its forks then do not compile again
-    (grainbreak.core.forkserver.CodeCache), and imports the rest of PRELOAD, one module at a time.  PRELOAD is third-party libraries only: no
-    module of grainbreak but this one's package, which every job imports anyway, so a job's trace of the
+    (grainbreak.core.forkserver.CodeCache), and imports the rest of PRELOAD, one module at a time.
+    PRELOAD is third-party libraries only: no module of grainbreak but this one's package, which every job imports anyway, so a job's trace of the
     grainbreak modules it ran is what it was.
   * While the server runs, Snakemake writes one line before its preamble in each one-thread job's
     script (grainbreak.core.serverhooks.hand_over_first), which calls `delegate` before the preamble

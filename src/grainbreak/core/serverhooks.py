@@ -1,6 +1,6 @@
 """The workflow's side of the job server (grainbreak.core.jobserver says what it is for and how a run
-uses it): start it while the workflow is read for a cold build (`start_early`, from
-workflow/rules/derivation.smk) or in onstart (`start_server`, which adopts an early one or stops it);
+uses it): start it while the workflow is read (`start_early`, from workflow/rules/common.smk) or
+in onstart (`start_server`, which adopts an early one or stops it);
 put the hand-over before Snakemake's preamble while it runs (`hand_over_first`); stop it (`Handle.stop`,
 onsuccess/onerror); remove the socket folders of killed runs (`remove_dead_sockets`).  The server
 process itself is grainbreak.core.forkserver.
@@ -265,7 +265,7 @@ def runs_no_jobs(argv) -> bool:
 
 
 def start_early(src, argv=None) -> Handle | None:
-    """Start a job server while Snakemake reads the workflow (workflow/rules/derivation.smk calls this for
+    """Start a job server while Snakemake reads the workflow (workflow/rules/common.smk calls this for
     every command that may run jobs), so that it has imported what the first jobs need by the time they
     start: Snakemake reads the workflow on one core, the server imports on the other.  It is not the
     run's server yet: no job is sent to it (SOCKET_ENV is not set) until `start_server` adopts it in
@@ -281,7 +281,7 @@ def start_early(src, argv=None) -> Handle | None:
 
 #: the fewest jobs of a run that adopts a server started early (Snakemake's count, as for MIN_JOBS: the
 #: target rule `all` is one of them).  Measured in a built copy on this 2-core
-#: machine (alternating runs, 2026-12-24, reference 1.7-2.1 s): an edit of one equation (6 jobs) had its
+#: machine (alternating runs, 2026-12-24, reference 1.8-2.3 s): an edit of one equation (6 jobs) had its
 #: report 4.01-4.24 s after the command with the early server against 4.55-4.87 s without (five pairs),
 #: and the whole run 7.9-8.4 s against 8.7-9.3 s; a run of one job (`-R manifest`: 2 with `all`) took
 #: 2.8-3.5 s adopting it against 2.3-2.7 s before (five pairs), and 2.6-3.5 s not adopting it (this
@@ -291,8 +291,8 @@ EARLY_MIN_JOBS = 3
 
 
 def _usable_cpus() -> int:
-    """The CPUs this process may run on: with one, a server started early would take it from Snakemake
-    (a no-op, which never uses the server, would wait for its imports)."""
+    """The CPUs this process may run on: with one, a server started early would share it with
+    Snakemake's reading of the workflow (and a no-op never uses the server)."""
     try:
         return len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
