@@ -161,3 +161,32 @@ def test_the_report_opens_with_one_section_per_erratum(clean_build):
     assert "<script" not in page
     assert "type='radio' name='status' id='f-typo'" in page and "#f-typo:checked ~ table.entries" in page
     assert page.index("id='corrigendum'") < page.index("id='entries'")
+
+
+def test_the_pages_mathml_from_the_memo_is_the_converted_one(clean_build, tmp_path, monkeypatch):
+    """The errata page's MathML kept between builds (grainbreak.outputs.report_html.MathMemo): the clean
+    build's memo holds every formula of its page, and the page from it is the page converted afresh;
+    another latex2mathml is another key, under which everything is converted again, and the memo then
+    holds that page's formulas only."""
+    import json
+    import shutil
+
+    from grainbreak.core.memo import Memo
+    from grainbreak.outputs import report_html
+
+    work, _ = clean_build
+    rep = json.loads((work / "results/errata/errata.json").read_text())
+    kind = report_html.MathMemo.KIND
+    shutil.copytree(work / ".snakemake/grainbreak" / kind, tmp_path / kind)
+    memo = Memo(str(tmp_path))
+    converted, real = [], report_html.mathml
+    monkeypatch.setattr(report_html, "mathml", lambda tex, display="inline": converted.append(tex) or real(tex, display))
+    warm = report_html.to_html(rep, memo)
+    assert converted == []  # nothing converted: the build's memo has them all
+    fresh = report_html.to_html(rep)  # no memo: every formula converted
+    assert warm == fresh and len(converted) > 150, len(converted)
+    n, converted[:] = len(converted), []
+    monkeypatch.setattr(report_html, "_converter_digest", lambda: "another latex2mathml")
+    assert report_html.to_html(rep, memo) == fresh and len(converted) == n
+    (key,) = memo.keys(kind)
+    assert key == report_html.MathMemo(memo).key and len(memo.get(kind, key)) == n

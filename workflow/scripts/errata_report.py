@@ -1,6 +1,7 @@
 """Rule errata_report: results/errata/errata.{json,md,html}, and results/errata/impact.json -- the
 impact of every erratum, its one reader being this report -- memoized (grainbreak.audit.impact_memo):
-an edit that changes nothing the impact reads (a note, the report's code, a figure's data) re-uses it."""
+an edit that changes nothing the impact reads (a note, the report's code, a figure's data) re-uses it;
+and the HTML page's MathML, formula by formula (grainbreak.outputs.report_html.MathMemo)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir + "/../../src")  # this checkout's grainbreak
@@ -19,7 +20,8 @@ from grainbreak.outputs.report_html import to_html
 from grainbreak.outputs.report_md import to_markdown
 
 checks = json.load(open(snakemake.input.checks))
-impact = impact_json(checks, snakemake.input, cfg, snakemake.params.config, Memo(WORKFLOW_MEMO))
+memo = Memo(WORKFLOW_MEMO)
+impact = impact_json(checks, snakemake.input, cfg, snakemake.params.config, memo)
 write_text(snakemake.output.impact, dumps(impact))
 for e in checks["entries"]:
     key = f"{e['id']}/{e['item']}"
@@ -34,5 +36,5 @@ rep = report.build(checks, json.load(open(snakemake.input.claims)), impact, json
                    json.load(open(snakemake.input.robustness[0])) if snakemake.input.robustness else None)
 write_json(snakemake.output.json, rep)
 write_text(snakemake.output.md, to_markdown(rep))
-write_text(snakemake.output.html, to_html(rep))
+write_text(snakemake.output.html, to_html(rep, memo))  # its MathML kept in the memo
 finish()  # the job is done: leave without tearing the interpreter down (grainbreak.core.jobs)

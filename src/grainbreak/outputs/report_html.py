@@ -1,16 +1,29 @@
 """The errata report as one self-contained HTML page (results/errata/errata.html): equations are
 rendered to MathML (latex2mathml, at build time), which browsers display natively -- no script, no
-CDN, no network."""
+CDN, no network.
+
+Rendering the report's ~190 formulas is most of the page's cost (0.5 s of CPU on the 2-core machine of
+the README's bench, of the errata report job's 0.9 s), and it is the same for every rebuild that leaves a
+formula unchanged (a note edited, an erratum's evidence, a figure's data).  `to_html` therefore takes a
+memo (grainbreak.core.memo; the pipeline's, in .snakemake/grainbreak/): `MathMemo` keeps the MathML of
+each formula under one key over what the conversion is made of -- latex2mathml's files (its code and
+its symbol table) and this module's import closure (`mathml`'s clean-up among them) -- and converts
+only the formulas it does not hold.  A converted formula is what `mathml` gives, byte for byte; the
+memo holds the formulas of the last page only.
+"""
 
 from __future__ import annotations
 
 import html
+import os
 
+from ..core.memo import Memo, digest, file_digests
+from ..generated.keys import code_files, inputs_key
 from .report import TIMING_FILES, TIMING_NOTE, bench_parts, impact_text, num, verdict_text
 from .corrigendum import ORDER, anchor, corrigendum_html, filter_controls, filter_css
 from .report_extra import release_html, robustness_html
 
-__all__ = ["to_html", "mathml", "CSS"]
+__all__ = ["to_html", "mathml", "MathMemo", "CSS"]
 
 
 def mathml(tex: str, display: str = "inline") -> str:
@@ -26,6 +39,44 @@ def mathml(tex: str, display: str = "inline") -> str:
         return convert(clean.strip().rstrip(",").rstrip("."), display=display)
     except Exception:  # noqa: BLE001  (an unsupported construct: show the source)
         return f"<code>{html.escape(tex)}</code>"
+
+
+class MathMemo:
+    """`mathml` with the formulas of the last page kept in `memo` (module docstring); memo None: each
+    formula converted.  Call it as `mathml`; `save()` stores the formulas this page used, and only them."""
+
+    KIND = "report_mathml"
+
+    def __init__(self, memo: Memo | None):
+        self.memo, self.used = memo, {}
+        self.key = self.held = None
+        if memo is not None:
+            self.key = digest(self.KIND, _converter_digest(), inputs_key(code_files([__name__])))
+            self.held = memo.get(self.KIND, self.key) or {}
+
+    def __call__(self, tex: str, display: str = "inline") -> str:
+        k = f"{display}:{tex}"
+        if k not in self.used:
+            held = self.held.get(k) if self.held else None
+            self.used[k] = held if isinstance(held, str) else mathml(tex, display)
+        return self.used[k]
+
+    def save(self) -> None:
+        if self.memo is not None and self.used != self.held:
+            self.memo.put(self.KIND, self.key, self.used)
+            self.memo.keep_only(self.KIND, {self.key})
+
+
+def _converter_digest() -> str:
+    """sha256 over latex2mathml's files (code and symbol table) as installed, found without importing it
+    (a page whose formulas are all held does not import it)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("latex2mathml")
+    if spec is None or not spec.submodule_search_locations:
+        return "latex2mathml missing"
+    root = list(spec.submodule_search_locations)[0]
+    return digest(*[x for item in file_digests(root, suffix="").items() for x in item], os.path.basename(root))
 
 
 CSS = """
@@ -66,8 +117,9 @@ def bench_html(b):
     return H
 
 
-def entries_table(rep) -> list:
-    """Every entry, in equation order, one row each (class 'row' and its status: the filter's target)."""
+def entries_table(rep, mathml=mathml) -> list:
+    """Every entry, in equation order, one row each (class 'row' and its status: the filter's target);
+    mathml: the formula renderer (`mathml`, or a MathMemo)."""
     esc = html.escape
     H = ["<table class='entries'><colgroup><col style='width:4em'>"
          "<col style='width:8em'><col style='width:7em'><col style='width:28%'><col style='width:18%'>"
@@ -84,8 +136,16 @@ def entries_table(rep) -> list:
     return H
 
 
-def to_html(rep: dict) -> str:
-    """The errata report `rep` (grainbreak.outputs.report.build) as one self-contained HTML page."""
+def to_html(rep: dict, memo: Memo | None = None) -> str:
+    """The errata report `rep` (grainbreak.outputs.report.build) as one self-contained HTML page; memo:
+    where the MathML of the formulas is kept between builds (MathMemo), None for none."""
+    mathml = MathMemo(memo)
+    page = _page(rep, mathml)
+    mathml.save()
+    return page
+
+
+def _page(rep, mathml) -> str:
     s = rep["summary"]
     esc = html.escape
     shown = [k for k, v in s["counts"].items() if v]
@@ -98,7 +158,7 @@ def to_html(rep: dict) -> str:
          "<a href='#summary'>summary and Fig. 5</a> · <a href='#claims'>claims</a></p>"]
     H += corrigendum_html(rep, mathml, impact_text)
     H.append("<h2 id='entries'>All entries</h2>" + filter_controls(shown))
-    H += entries_table(rep)
+    H += entries_table(rep, mathml)
     H.append("</div>")  # the filterable block
     H.append("<h2 id='summary'>Summary</h2><table><tr><th>status</th><th>entries</th></tr>")
     H += [f"<tr class='{k}'><td>{k}</td><td>{v}</td></tr>" for k, v in s["counts"].items()]
