@@ -20,6 +20,7 @@ from types import SimpleNamespace
 import pytest
 
 from grainbreak.core import jobserver, serverhooks
+from grainbreak.core.jobs import TRACE_ENV
 
 REPO = Path(__file__).resolve().parent.parent
 SRC = REPO / "src"
@@ -71,16 +72,17 @@ def _wait(cond, timeout=20.0):
     return False
 
 
-def _start_server(tmp_path, run_args="preload=('json',)", path_first=()):
-    """A job server at tmp_path/s/socket, child of this process, started with Server.run(<run_args>)
-    and with `path_first` before the checkout's src on its sys.path; once its socket is there."""
+def _start_server(tmp_path, run_args="preload=('json',)", path_first=(), server_args="", env=None):
+    """A job server at tmp_path/s/socket, child of this process, started with
+    Server(path, parent<server_args>).run(<run_args>) and with `path_first` before the checkout's src on
+    its sys.path (env: its environment); once its socket is there."""
     folder = tmp_path / "s"
     folder.mkdir()
     path = folder / "socket"
     code = (f"import os, sys; sys.path[:0] = {[str(SRC), *map(str, path_first)]!r}; "
             "from grainbreak.core.forkserver import Server; "
-            f"Server({str(path)!r}, os.getppid()).run({run_args})")
-    proc = subprocess.Popen([sys.executable, "-c", code])
+            f"Server({str(path)!r}, os.getppid(){server_args}).run({run_args})")
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env)
     assert _wait(path.exists), "the server's socket did not appear"
     return SimpleNamespace(proc=proc, path=path, folder=folder)
 
@@ -255,20 +257,64 @@ def test_a_job_that_comes_while_the_server_imports_waits_for_its_first_modules(t
     assert proc.returncode == 0 and not folder.exists()
 
 
+def test_a_server_started_early_holds_the_rest_of_its_imports_until_told(tmp_path):
+    """hold_rest (serverhooks.start_early): after its first modules the server imports no more until a
+    REST request (serverhooks.tell_rest, from onstart) says import -- and never, if it says skip: its
+    record then lists the first modules only."""
+    mods = tmp_path / "mods"
+    mods.mkdir()
+    (mods / "slow_later.py").write_text(SLOW.format(s=0.2))
+    script = tmp_path / "probe.py"
+    script.write_text(PROBE_MODULES)
+    for told in ("import", "skip"):
+        base = tmp_path / told
+        base.mkdir()
+        trace = base / "trace"
+        srv = _start_server(base, "preload=('json', 'slow_later'), first=1", path_first=[mods],
+                            server_args=", 0, True", env={**os.environ, TRACE_ENV: str(trace)})
+        env = {**os.environ, jobserver.SOCKET_ENV: str(srv.path)}
+
+        def probe():
+            r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, env=env, timeout=60)
+            assert r.returncode == 0, r.stderr
+            return json.loads(r.stdout)
+
+        try:
+            assert probe()["forked"] is True
+            time.sleep(1.0)  # ample time for a 0.2 s import, were it not held
+            assert probe()["later"] is False
+            assert serverhooks.tell_rest(str(srv.path), told == "import")
+            if told == "import":
+                assert _wait(lambda: probe()["later"], timeout=30)
+            else:
+                time.sleep(1.0)
+                assert probe()["later"] is False
+        finally:
+            srv.proc.terminate()
+            srv.proc.wait(timeout=10)
+        (record,) = (trace / jobserver.JOB_SERVER_DIR).glob("*.json")
+        assert json.loads(record.read_text())["preload"] == (["json", "slow_later"] if told == "import" else ["json"])
+    assert not serverhooks.tell_rest(str(tmp_path / "none" / "socket"), True, timeout=0.2)  # no server there
+
+
 def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_other(monkeypatch):
     """start_early (the workflow, while it is read) starts a server no job is sent to; onstart's
     start_server adopts it (same process, SOCKET_ENV now set) when the run is a local one of
-    EARLY_MIN_JOBS jobs or more, fewer than MIN_JOBS, and stops it when not."""
+    EARLY_MIN_JOBS jobs or more, fewer than MIN_JOBS, and stops it when not; it tells an adopted one to
+    import the rest of PRELOAD for a run of MIN_JOBS jobs or more only."""
     monkeypatch.delenv(jobserver.SOCKET_ENV, raising=False)
     monkeypatch.delenv(jobserver.ALLOCATION_ENV, raising=False)
     monkeypatch.delenv(jobserver.SWITCH_ENV, raising=False)
     none = SimpleNamespace(deployment_method=frozenset())
+    told, tell = [], serverhooks.tell_rest
+    monkeypatch.setattr(serverhooks, "tell_rest", lambda path, importing: told.append((path, importing)) or tell(path, importing))
     early = serverhooks.start_early(str(SRC), argv=[])
     assert early is not None and jobserver.SOCKET_ENV not in os.environ
     handle = serverhooks.start_server(SimpleNamespace(local_exec=True, dag=_Dag(30), deployment_settings=none),
                                      str(SRC), early=early)
     try:
         assert handle.proc is early.proc and os.environ[jobserver.SOCKET_ENV] == early.path
+        assert told == [(early.path, True)]  # a run of MIN_JOBS jobs or more: the rest of PRELOAD imported
         assert _wait(lambda: os.path.exists(handle.path), timeout=120)
     finally:
         handle.stop()
@@ -290,6 +336,7 @@ def test_an_early_server_is_adopted_by_a_run_for_a_server_and_stopped_by_any_oth
                                                       deployment_settings=none), str(SRC), early=early)
     try:
         assert handle is not None and handle.proc is early.proc and os.environ[jobserver.SOCKET_ENV] == early.path
+        assert told[-1] == (early.path, False)  # fewer than MIN_JOBS: it imports no more than it has
     finally:
         handle.stop()
     for workflow in (SimpleNamespace(local_exec=True, dag=_Dag(serverhooks.EARLY_MIN_JOBS - 1), deployment_settings=none),

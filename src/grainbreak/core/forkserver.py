@@ -22,7 +22,8 @@ import sys
 import time
 
 from .jobs import TRACE_ENV, no_property_lists, size_sympy_cache
-from .jobserver import HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, line, mark_forked
+from .jobserver import (HEADER, JOB_SERVER_DIR, JOB_SERVER_RECORD, ONE_THREAD, PRELOAD, PRELOAD_FIRST, REST, line,
+                        mark_forked)
 
 __all__ = ["CODE", "CodeCache", "Server", "serve"]
 
@@ -203,8 +204,11 @@ class Server:
     """The server's loop: accept a job, fork it, report its exit status; one thread, no locks held at
     a fork (the loop forks between its own steps)."""
 
-    def __init__(self, path, parent, unadopted_after=0):
+    def __init__(self, path, parent, unadopted_after=0, hold_rest=False):
         self.path, self.parent, self.unadopted_after = path, parent, unadopted_after
+        self.hold_rest = hold_rest  # the rest of PRELOAD waits for a REST request (serverhooks.start_early)
+        self.steps, self.held = [], []  # what it does between jobs; the imports it holds until told
+        self.imported = []  # the modules of PRELOAD it has imported (its record)
         self.jobs = {}  # pid -> connection
         self.stopping = False
         self.importing = False  # in _preload or _precompile: SIGTERM ends them at once
@@ -242,6 +246,7 @@ class Server:
                 importlib.import_module(name)
                 if name in WARM_UPS:
                     WARM_UPS[name]()
+                self.imported.append(name)
             except Exception as exc:  # a library missing here is imported by the job that needs it
                 line(f"could not preload {name}: {exc}")
 
@@ -256,7 +261,8 @@ class Server:
 
     def run(self, preload=PRELOAD, first=PRELOAD_FIRST):
         """Listen, import preload[:first], then serve; the rest of preload is imported between jobs, one
-        module at a time, whenever no job waits (a job forked before that imports what it needs)."""
+        module at a time, whenever no job waits (a job forked before that imports what it needs) -- with
+        hold_rest, once a REST request says so, and never if it says skip."""
         os.environ.update(ONE_THREAD)
         size_sympy_cache()  # before PRELOAD imports sympy: the forks' cache (grainbreak.core.jobs)
         signal.signal(signal.SIGTERM, self._stop)
@@ -292,8 +298,11 @@ class Server:
     def _serve(self, listener, first, later):
         CODE.install()
         self._preload(first)
-        # between jobs: grainbreak's sources compiled (CodeCache), then the rest of PRELOAD
-        later = [self._precompile] + [functools.partial(self._preload, [name]) for name in later]
+        # between jobs: grainbreak's sources compiled (CodeCache), then the rest of PRELOAD (held until a
+        # REST request says what to do with it, when the server was started early)
+        rest = [functools.partial(self._preload, [name]) for name in later]
+        self.steps = [self._precompile] + ([] if self.hold_rest else rest)
+        self.held = rest if self.hold_rest else []
         wake_r, wake_w = os.pipe()
         os.set_blocking(wake_w, False)
         os.set_blocking(wake_r, False)
@@ -305,9 +314,9 @@ class Server:
         while not self.stopping and os.getppid() == self.parent:
             if self.unadopted_after and not self.forks and time.perf_counter() - self.t0 > self.unadopted_after:
                 return  # started early for a run that never came (serverhooks.start_early)
-            events = sel.select(timeout=0 if later else 1.0)
-            if later and not events:  # no job waits: the next step
-                later.pop(0)()
+            events = sel.select(timeout=0 if self.steps else 1.0)
+            if self.steps and not events:  # no job waits: the next step
+                self.steps.pop(0)()
                 continue
             for key, _ in events:
                 if key.data == "accept":
@@ -335,6 +344,12 @@ class Server:
                 body += chunk
             request = json.loads(body)
         except (OSError, ValueError, struct.error):
+            conn.close()
+            return
+        if not fds and isinstance(request, dict) and REST in request:  # what to do with the rest of PRELOAD
+            if request[REST] == "import":
+                self.steps += self.held
+            self.held = []
             conn.close()
             return
         if len(fds) != 3:
@@ -382,13 +397,13 @@ class Server:
         with contextlib.suppress(OSError):
             os.makedirs(folder, exist_ok=True)
             with open(os.path.join(folder, f"{os.getpid()}.json"), "w") as fh:
-                json.dump({"job": JOB_SERVER_RECORD, "preload": list(PRELOAD), "forks": self.forks,
+                json.dump({"job": JOB_SERVER_RECORD, "preload": self.imported, "forks": self.forks,
                            "wall_s": round(time.perf_counter() - self.t0, 3),
                            "cpu_s": round(t.user + t.system, 3)}, fh, indent=1, sort_keys=True)
 
 
-def serve(path, parent, unadopted_after=0):
+def serve(path, parent, unadopted_after=0, hold_rest=False):
     """The server's program (started by grainbreak.core.serverhooks): listen at `path`, preload, fork
     jobs until SIGTERM or until its parent (Snakemake) is gone -- or, unadopted_after > 0, until that
-    many seconds have passed without a job."""
-    Server(path, parent, unadopted_after).run()
+    many seconds have passed without a job; hold_rest: the rest of PRELOAD waits for a REST request."""
+    Server(path, parent, unadopted_after, hold_rest).run()

@@ -76,7 +76,7 @@ import sys
 import time
 
 __all__ = ["SOCKET_ENV", "SWITCH_ENV", "ALLOCATION_ENV", "FIRST_IMPORTS", "PRELOAD", "PRELOAD_FIRST", "MIN_JOBS", "JOB_SERVER_RECORD", "JOB_SERVER_DIR",
-           "ONE_THREAD", "HEADER", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
+           "ONE_THREAD", "HEADER", "REST", "delegate", "forked", "mark_forked", "caller", "process_started", "line"]
 
 #: the socket of the run's job server (set by the workflow's onstart for its jobs)
 SOCKET_ENV = "GRAINBREAK_JOB_SERVER_SOCKET"
@@ -115,6 +115,10 @@ ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_
                                "MKL_NUM_THREADS", "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")}
 
 HEADER = struct.Struct("!I")
+#: the request (no descriptors) by which onstart tells a server started early what to do with the rest of
+#: PRELOAD, which it holds until told: {REST: "import"} for a run of MIN_JOBS jobs or more, {REST: "skip"}
+#: for a smaller one (grainbreak.core.serverhooks.start_server, which says why)
+REST = "rest"
 _FORKED = False  # this process is a fork of the server, running a job
 _CALLER = {"started": None, "cpu_s": 0.0, "before_preamble": False}
 

@@ -17,11 +17,11 @@ import sys
 import tempfile
 import time
 
-from .jobserver import ALLOCATION_ENV, MIN_JOBS, SOCKET_ENV, SWITCH_ENV, line
+from .jobserver import ALLOCATION_ENV, HEADER, MIN_JOBS, REST, SOCKET_ENV, SWITCH_ENV, line
 
 __all__ = ["Handle", "start_early", "start_server", "runs_no_jobs", "remove_dead_sockets", "hand_over_first",
            "first_line", "sparse_benchmark", "SparseBenchmark", "MAX_SOCKET_PATH", "NO_JOBS_OPTIONS", "PREFIX",
-           "STALE_S", "UNADOPTED_S", "EARLY_MIN_JOBS"]
+           "STALE_S", "UNADOPTED_S", "EARLY_MIN_JOBS", "tell_rest"]
 
 #: the longest path a Unix socket's address holds on Linux (sun_path: 108 bytes, its last one a NUL)
 MAX_SOCKET_PATH = 108
@@ -221,7 +221,7 @@ def _supported() -> bool:
             and hasattr(socket, "send_fds") and hasattr(os, "fork"))
 
 
-def _spawn(src, unadopted_after=0):
+def _spawn(src, unadopted_after=0, hold_rest=False):
     """A server process and its socket's path (not yet in SOCKET_ENV), or None."""
     import subprocess
 
@@ -236,7 +236,8 @@ def _spawn(src, unadopted_after=0):
         line(f"the temporary folder's path is too long for a socket ({path}); the jobs run in their own processes")
         return None
     code = (f"import sys; sys.path.insert(0, {str(src)!r}); "
-            f"from grainbreak.core.forkserver import serve; serve({path!r}, {os.getpid()}, {unadopted_after!r})")
+            f"from grainbreak.core.forkserver import serve; "
+            f"serve({path!r}, {os.getpid()}, {unadopted_after!r}, {hold_rest!r})")
     return subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL), path
 
 
@@ -272,10 +273,12 @@ def start_early(src, argv=None) -> Handle | None:
     onstart, which stops it instead when the run does not qualify.  Not when the command line says no
     job will run (`runs_no_jobs`; argv: sys.argv[1:] by default), nor with one usable CPU.  A Snakemake
     that never reaches onstart (a no-op, a dry run not seen as one, an error) leaves it: it ends when
-    Snakemake ends (stopped, it stops an import under way), or after UNADOPTED_S seconds without a job."""
+    Snakemake ends (stopped, it stops an import under way), or after UNADOPTED_S seconds without a job.
+    It imports FIRST_IMPORTS and compiles grainbreak's sources, and holds the rest of PRELOAD until
+    start_server says (`tell_rest`) whether the run is one for it."""
     if not _supported() or runs_no_jobs(sys.argv[1:] if argv is None else argv) or _usable_cpus() < 2:
         return None
-    spawned = _spawn(src, UNADOPTED_S)
+    spawned = _spawn(src, UNADOPTED_S, hold_rest=True)
     return None if spawned is None else Handle(*spawned)
 
 
@@ -304,24 +307,56 @@ def start_server(workflow, src, early=None) -> Handle | None:
     `early`, a server from start_early, is adopted when the run qualifies and stopped when not.  A run
     qualifies with MIN_JOBS jobs or more, or with EARLY_MIN_JOBS when a server started early is there:
     its imports were made while Snakemake read the workflow, beside it, and the run's jobs need not
-    import again what it has (an edit of one equation: 6 jobs)."""
+    import again what it has (an edit of one equation: 6 jobs).
+
+    An adopted early server is told (`tell_rest`) to import the rest of PRELOAD (matplotlib and what
+    sympy imports on first use) only for a run of MIN_JOBS jobs or more: in a smaller one those imports
+    take the second core from the run's own jobs, and few of them, if any, are forked after them (an edit
+    of one equation has no job that draws: its report came 0.36 s sooner without them, medians of five
+    alternating pairs on the 2-core machine, 2026-12-24, reference 1.9-2.0 s)."""
     alive = early is not None and early.proc.poll() is None
+    jobs = _needrun(workflow)
     if not (_supported() and getattr(workflow, "local_exec", False)
             # --use-conda, --use-apptainer, --use-envmodules: each job runs in the software stack its
             # rule names, not in a fork of this interpreter
             and not getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None)
-            and _needrun(workflow) >= (EARLY_MIN_JOBS if alive else MIN_JOBS)):
+            and jobs >= (EARLY_MIN_JOBS if alive else MIN_JOBS)):
         if early is not None:
             early.stop()
         return None
     if early is not None and early.proc.poll() is not None:  # it has ended: what it left goes, another starts
         early.stop()
         early = None
+    if early is not None and not tell_rest(early.path, jobs >= MIN_JOBS):
+        line("could not tell the job server what to import: it imports no more than the first jobs need")
     spawned = (early.proc, early.path) if early is not None else _spawn(src)
     if spawned is None:
         return None
     os.environ[SOCKET_ENV] = spawned[1]
     return Handle(*spawned, hand_over_first(src))
+
+
+def tell_rest(path, importing: bool, timeout=5.0) -> bool:
+    """Tell the server at `path`, started early, to import the rest of PRELOAD (importing) or to skip it
+    (a REST request: grainbreak.core.jobserver); False if it could not be told within `timeout` (its
+    socket not there yet, or refusing)."""
+    import json
+
+    body = json.dumps({REST: "import" if importing else "skip"}).encode()
+    end = time.monotonic() + timeout
+    while True:
+        try:
+            with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+                sock.settimeout(timeout)
+                sock.connect(path)
+                sock.sendall(HEADER.pack(len(body)) + body)
+            return True
+        except (FileNotFoundError, ConnectionRefusedError):  # a server still starting: its socket comes
+            if time.monotonic() > end:
+                return False
+            time.sleep(0.02)
+        except OSError:
+            return False
 
 
 def _needrun(workflow) -> int:
