@@ -744,7 +744,7 @@ print(json.dumps({{"forked": jobserver.forked(), "hits": served.hits if served e
 
 
 def test_a_forked_job_runs_the_servers_compiled_sources_which_are_what_it_would_compile(tmp_path, server):
-    """Between jobs the server compiles grainbreak's sources (forkserver.CodeCache); a job forked after
+    """Between jobs the server compiles grainbreak's sources (codecache.CodeCache); a job forked after
     that imports its grainbreak modules from those code objects instead of compiling them again -- and
     each is what a compile of the same file gives, byte for byte in marshal's form (version 2: no
     back-references, the file name included)."""

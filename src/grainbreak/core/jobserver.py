@@ -21,7 +21,7 @@ How it runs (workflow/rules/common.smk; the server's side is grainbreak.core.for
     modules of PRELOAD, FIRST_IMPORTS (what the first jobs of a cold build import), and then forks the
     jobs that have connected meanwhile (they wait) and every later one; between jobs, while no job
     waits, it compiles grainbreak's sources, which its forks then do not compile again
-    (grainbreak.core.forkserver.CodeCache), and imports the rest of PRELOAD, one module at a time --
+    (grainbreak.core.codecache.CodeCache), and imports the rest of PRELOAD, one module at a time --
     a server started early holds that rest until `onstart` tells it (a REST request) to import it, for
     a run of MIN_JOBS jobs or more, or to skip it (grainbreak.core.serverhooks.start_server).
     PRELOAD is third-party libraries only: no module of grainbreak but this one's package, which every
