@@ -275,6 +275,59 @@ def test_an_edit_rechecks_only_what_it_can_change(paper_copy, derivation_json, t
     assert changed.checked == first.checked  # a new derivation artefact: everything again
 
 
+def test_the_light_check_and_the_code_key_come_from_the_memo_while_their_inputs_are_unchanged(
+        paper_copy, tmp_path, monkeypatch):
+    """The light part of the audit (grainbreak.audit.incremental): each equation file is checked by the
+    grammar once and then read from the memo while its bytes, the symbol names and grainbreak's
+    sources are unchanged, to the same Equation; an edited file is checked again (a bad formula is the
+    same error as without the memo); other sources check every file again.  The key of the checking
+    code likewise."""
+    from grainbreak.audit import incremental
+
+    checked, grammar = [], files.check
+    monkeypatch.setattr(files, "check", lambda text, names, **kw: checked.append(text) or grammar(text, names, **kw))
+    memo = Memo(str(tmp_path / "memo"))
+
+    def shape(eqs):
+        return {k: (e.id, e.section, e.latex, e.transcription_notes, e.path,
+                    {n: (i.raw, i.lhs, i.rhs, i.expr, i.condition, i.free) for n, i in e.items.items()})
+                for k, e in eqs.items()}
+
+    plain, _ = incremental.light_equations(str(paper_copy))
+    n = len(checked)
+    assert n > 150
+    checked.clear()
+    first, _ = incremental.light_equations(str(paper_copy), memo=memo)
+    assert len(checked) == n and shape(first) == shape(plain)
+    checked.clear()
+    again, _ = incremental.light_equations(str(paper_copy), memo=memo)
+    assert checked == [] and shape(again) == shape(plain)  # every file from the memo
+
+    eq30 = paper_copy / "equations/eq30.yaml"
+    text = eq30.read_text()
+    eq30.write_text(text.replace("3*u - sqrt(3)*v", "3*u + sqrt(3)*v", 1))
+    edited, _ = incremental.light_equations(str(paper_copy), memo=memo)
+    assert 0 < len(checked) < 10 and all("v" in t or "u" in t for t in checked)  # (30) alone
+    assert shape(edited) == shape(incremental.light_equations(str(paper_copy))[0])
+    eq30.write_text(text.replace("3*u - sqrt(3)*v", "3*u - sqrt(3)*", 1))
+    with pytest.raises(TranscriptionError) as with_memo:
+        incremental.light_equations(str(paper_copy), memo=memo)
+    with pytest.raises(TranscriptionError) as without:
+        incremental.light_equations(str(paper_copy))
+    assert str(with_memo.value) == str(without.value)
+    eq30.write_text(text)
+    checked.clear()
+    incremental.light_equations(str(paper_copy), memo=memo, sources="other sources")
+    assert len(checked) == n  # another grainbreak: every file checked again
+
+    key = incremental.code_key()
+    assert incremental.code_key(memo) == key
+    monkeypatch.setattr(incremental, "code_files", lambda modules: pytest.fail("the code key was computed again"))
+    assert incremental.code_key(memo) == key  # from the memo
+    monkeypatch.undo()
+    assert incremental.code_key(memo, sources="other sources") == key  # computed again, the same closure
+
+
 def test_the_cli_audits_one_equation_in_process(tmp_path):
     env = {"XDG_CACHE_HOME": str(tmp_path / "cache")}
     import os

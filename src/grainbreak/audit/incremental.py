@@ -15,7 +15,13 @@ are its own, grainbreak.audit.context), so a cached entry is the entry a full ru
 not of one item (conventions, text) are keyed by the code and the derivation.
 
 Only the items to check need sympy: the rest (reading the files, the keys, the cache) is light, so
-that a rebuild whose items all come from the cache costs a fraction of a second.
+that a rebuild whose items all come from the cache costs a fraction of a second.  Two of its parts are
+memoized as well, under keys that include a hash of every source file of grainbreak (`_sources`), so
+that an edit of any of them computes them again: the key of the checking code (`code_key`, an import
+closure read from about 45 files), and the light check of each equation file (its YAML content, under
+the hash of its bytes and of the symbol names: the file is checked by the grammar once, and read from
+the memo while it is unchanged).  Together 0.2 of the 0.3 s that a rebuild whose items all come from
+the cache took on a slow host.
 
 The cache is a grainbreak.core.memo.Memo: the pipeline's lives in .snakemake/grainbreak/ (never in
 results/, never committed), the command line's (`grainbreak audit`) in the per-user cache.
@@ -28,13 +34,14 @@ import os
 import time
 from dataclasses import dataclass, field
 
-from ..core.memo import Memo, digest, file_digest
+from ..core.imports import SRC
+from ..core.memo import Memo, digest, file_digest, tree_digest
 from ..generated.keys import code_files, inputs_key
 from ..paper import files
 from ..paper.files import load_symbols
 from .dependencies import dependents, reads
 
-__all__ = ["AUDIT_CODE", "Audit", "code_key", "item_key", "audit", "light_equations", "LAST_RUN"]
+__all__ = ["AUDIT_CODE", "Audit", "code_key", "item_key", "audit", "light_equations", "LAST_RUN", "CODE_KEY", "LIGHT"]
 
 #: the modules whose import closure is the checking code (check: references, compare, correction, ...;
 #: conventions, mechanics: the entries not of one item)
@@ -44,11 +51,28 @@ AUDIT_CODE = ("grainbreak.audit.check", "grainbreak.audit.conventions", "grainbr
 NOTES = ("note",)
 #: the memo entry naming the items the last pipeline run checked (what workflow/scripts/bench_pipeline.py lists)
 LAST_RUN = "last_run"
+#: the memo's kinds for the key of the checking code and for the light check of one equation file
+CODE_KEY, LIGHT = "audit_code_key", "light_equation"
 
 
-def code_key() -> str:
-    """The key of the checking code: inputs_key of the import closure of AUDIT_CODE (module docstring)."""
-    return inputs_key(code_files(AUDIT_CODE))
+def _sources() -> str:
+    """A hash of every source file of grainbreak (names and bytes): the part of the memo keys below that
+    stands for the code."""
+    return tree_digest(SRC)
+
+
+def code_key(memo: Memo | None = None, sources: str | None = None) -> str:
+    """The key of the checking code: inputs_key of the import closure of AUDIT_CODE (module docstring);
+    from `memo` when it holds it for these sources (the closure is a function of them alone)."""
+    if memo is None:
+        return inputs_key(code_files(AUDIT_CODE))
+    k = digest(CODE_KEY, sources or _sources())
+    held = memo.get(CODE_KEY, k)
+    if isinstance(held, str):
+        return held
+    value = inputs_key(code_files(AUDIT_CODE))
+    memo.put(CODE_KEY, k, value)
+    return value
 
 
 def _canon(obj) -> str:
@@ -74,17 +98,44 @@ class Audit:
     equations: dict = field(default_factory=dict)  # id -> Equation (shape only, for notes and LaTeX)
 
 
-def light_equations(paper_dir, extra=None):
+def light_equations(paper_dir, extra=None, memo: Memo | None = None, sources=None, used=None):
     """Every equation file of paper/ checked without sympy (and the files of `extra`, which replace
-    paper/'s equation of the same id): {id: Equation}, {id: path}."""
+    paper/'s equation of the same id): {id: Equation}, {id: path}.  memo: where each file's check is
+    kept (module docstring; `used` collects the keys it read or wrote), None for none."""
     names = set(load_symbols(paper_dir))
     eqs, paths = {}, {}
+    base = digest(LIGHT, sources or _sources(), *sorted(names)) if memo is not None else None
     for path in files.equation_paths(paper_dir) + list(extra or []):
-        eq = files.check_equation(path, names)
+        eq = files.check_equation(path, names) if memo is None else _light(path, names, memo, base, used)
         if eq.id in paths and path not in (extra or []):
             raise files.TranscriptionError(f"{path}: equation ({eq.id}) transcribed twice")
         eqs[eq.id], paths[eq.id] = eq, path
     return eqs, paths
+
+
+def _unchecked(text, names, **kw):  # what the grammar check returns for a formula it accepts
+    return None
+
+
+def _light(path, names, memo, base, used):
+    """files.check_equation(path, names), its YAML content kept in `memo` under the hash of the file's
+    bytes (and `base`: the sources and the names); a file whose content JSON does not give back exactly
+    (a date, a key that is not a string) is checked each time."""
+    key = digest(base, file_digest(path))
+    if used is not None:
+        used.add(key)
+    held = memo.get(LIGHT, key)
+    if held is not None:
+        return files.read_equation(path, names, _unchecked, data=held)
+    data = files.read_paper_yaml(path)
+    eq = files.check_equation(path, names, data)
+    try:
+        exact = json.loads(json.dumps(data)) == data
+    except (TypeError, ValueError):
+        exact = False
+    if exact:
+        memo.put(LIGHT, key, data)
+    return eq
 
 
 def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, extra=None, conventions=True,
@@ -95,11 +146,13 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
     too).  memo None: no cache.  prune: drop the cached entries this run did not use (the pipeline's
     cache then holds exactly the current items)."""
     t0 = time.perf_counter()
-    light, paths = light_equations(paper_dir, extra)
+    sources = _sources() if memo is not None else None
+    light_keys = set()
+    light, paths = light_equations(paper_dir, extra, memo, sources, light_keys)
     if extra:
         own = {files.check_equation(p, set(load_symbols(paper_dir))).id for p in extra}
         ids = sorted(own | {k[0] for e in own for k in dependents(e)} | set(ids or ()), key=int)
-    code = code_key()
+    code = code_key(memo, sources)
     der_digest = file_digest(derivation_path)
     sym_digest = file_digest(os.path.join(paper_dir, "symbols.yaml"))
     wanted = []
@@ -138,6 +191,8 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
     out.seconds = time.perf_counter() - t0
     if memo is not None and prune:
         memo.keep_only("audit", {k for _, _, k in wanted} | {extra_key})
+        memo.keep_only(LIGHT, light_keys)
+        memo.keep_only(CODE_KEY, {digest(CODE_KEY, sources)})
     return out
 
 

@@ -86,11 +86,12 @@ class Equation:
     path: str
 
 
-def read_equation(path, names, parse_fn) -> Equation:
+def read_equation(path, names, parse_fn, data=None) -> Equation:
     """One equation file, its shape checked; each formula goes through parse_fn(text, names,
     index_notation=..., where=...) (the grammar check, or the sympy parser) and the items hold what it
-    returns.  TranscriptionError names the file, the equation and the item."""
-    data = read_paper_yaml(path)
+    returns.  data: the file's YAML content, if already read.  TranscriptionError names the file, the
+    equation and the item."""
+    data = read_paper_yaml(path) if data is None else data
     where = os.path.relpath(path)
     if not isinstance(data, dict):
         raise TranscriptionError(f"{where}: must be a mapping")
@@ -141,9 +142,10 @@ def equation_paths(paper_dir=PAPER_DIR, ids=None) -> list:
     return sorted(glob.glob(os.path.join(paper_dir, "equations", "eq*.yaml")))
 
 
-def check_equation(path, names) -> Equation:
-    """One equation file checked without sympy (its items hold None for every formula)."""
-    return read_equation(path, names, check)
+def check_equation(path, names, data=None) -> Equation:
+    """One equation file checked without sympy (its items hold None for every formula); data: its YAML
+    content, if already read."""
+    return read_equation(path, names, check, data)
 
 
 PARAMETER_NAMES = MODEL_PARAMETERS
