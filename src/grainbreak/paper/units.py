@@ -8,6 +8,7 @@ adds unlike quantities or a function gets a dimensioned argument.
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 
 import sympy as sp
 
@@ -19,8 +20,11 @@ __all__ = ["BASE", "DimensionError", "parse_unit", "fmt", "dims", "table_from_sy
 BASE = ("N", "m")
 
 
+@lru_cache(maxsize=None)
 def parse_unit(text: str) -> tuple:
-    """'N/m' -> (1, -1); '1' -> (0, 0); products, quotients and integer powers of N and m."""
+    """'N/m' -> (1, -1); '1' -> (0, 0); products, quotients and integer powers of N and m.  Each text
+    is parsed once per process (the result is immutable: a tuple of Fractions): paper/symbols.yaml's 106
+    units are 8 texts."""
     if text in ("1", "", None):
         return (Fraction(0), Fraction(0))
     expr = parse(str(text), BASE)
