@@ -72,8 +72,9 @@ def _run_job(request, fds, close):
     if "random" in sys.modules:
         sys.modules["random"].seed()
     # the job's grainbreak modules are those its script imports (its trace, grainbreak.core.jobs, lists
-    # them against the rule's code inputs): this module is the server's, not the job's
+    # them against the rule's code inputs): this module and its CodeCache's are the server's, not the job's
     sys.modules.pop(__name__, None)
+    sys.modules.pop(CodeCache.__module__, None)
     import runpy
 
     code = 0
