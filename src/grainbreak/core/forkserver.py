@@ -1,7 +1,7 @@
 """The job server's own side (grainbreak.core.jobserver says what it is for and how a run uses it):
 the process that listens on its socket, imports PRELOAD once, compiles grainbreak's sources once
-(grainbreak.core.codecache.CodeCache, re-exported here) and forks each job it is handed.  The workflow's side, which starts, adopts and stops it,
-is grainbreak.core.serverhooks.
+(grainbreak.core.codecache.CodeCache, re-exported here) and forks each job it is handed.  The
+workflow's side, which starts, adopts and stops it, is grainbreak.core.serverhooks.
 
 Limits: Linux (fork, SCM_RIGHTS, prctl); one thread, so that no lock is held at a fork.
 """
