@@ -251,8 +251,9 @@ ROBUSTNESS_SAMPLE = tuple(
 # last job and re-runs the job selection once a second while jobs wait for a core; a local run starts
 # at most --cores jobs, so the limit never binds there: off (grainbreak.core.ratelimit).  The jobs are
 # selected greedily: the default integer program (CBC) sometimes takes its full 10 s time limit when
-# the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).  A local run of at least
-# MIN_JOBS jobs forks them from a job server that has imported numpy, sympy and matplotlib once
+# the cores are busy (grainbreak.core.selection; `--scheduler ilp` keeps it).  A local run forks its
+# jobs from a job server that has imported numpy and sympy once -- and matplotlib, for a run of
+# MIN_JOBS jobs or more -- when it has MIN_JOBS jobs, or EARLY_MIN_JOBS with the server started below
 # (grainbreak.core.jobserver; GRAINBREAK_JOB_SERVER=0 runs each job in a fresh process); it is stopped
 # when the run ends, whether it succeeded or not.
 JOB_SERVER = []
@@ -262,7 +263,8 @@ EARLY_SERVER = []
 # The job server starts now, while Snakemake reads the rest of the workflow and builds the DAG, so that
 # it has imported what the first jobs import (sympy, for derive in a cold build and for the equation
 # check after an edit) by the time they start; onstart adopts it for a run of EARLY_MIN_JOBS jobs or
-# more, and stops it otherwise; a no-op never reaches onstart, and the server ends with Snakemake.  Not
+# more (and tells it whether to import the rest, matplotlib: for MIN_JOBS jobs or more), and stops it
+# otherwise; a no-op never reaches onstart, and the server ends with Snakemake.  Not
 # for a command that runs no job (a dry run, --lint, ...) nor with one usable CPU
 # (grainbreak.core.serverhooks.start_early).
 from grainbreak.core.serverhooks import start_early

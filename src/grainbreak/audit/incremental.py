@@ -61,12 +61,16 @@ def _sources() -> str:
     return tree_digest(SRC)
 
 
+def _code_memo_key(sources) -> str:
+    return digest(CODE_KEY, sources)
+
+
 def code_key(memo: Memo | None = None, sources: str | None = None) -> str:
     """The key of the checking code: inputs_key of the import closure of AUDIT_CODE (module docstring);
     from `memo` when it holds it for these sources (the closure is a function of them alone)."""
     if memo is None:
         return inputs_key(code_files(AUDIT_CODE))
-    k = digest(CODE_KEY, sources or _sources())
+    k = _code_memo_key(sources or _sources())
     held = memo.get(CODE_KEY, k)
     if isinstance(held, str):
         return held
@@ -192,7 +196,7 @@ def audit(paper_dir, derivation_path, memo: Memo | None, ids=None, items=None, e
     if memo is not None and prune:
         memo.keep_only("audit", {k for _, _, k in wanted} | {extra_key})
         memo.keep_only(LIGHT, light_keys)
-        memo.keep_only(CODE_KEY, {digest(CODE_KEY, sources)})
+        memo.keep_only(CODE_KEY, {_code_memo_key(sources)})
     return out
 
 

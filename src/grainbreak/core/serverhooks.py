@@ -312,8 +312,9 @@ def start_server(workflow, src, early=None) -> Handle | None:
     An adopted early server is told (`tell_rest`) to import the rest of PRELOAD (matplotlib and what
     sympy imports on first use) only for a run of MIN_JOBS jobs or more: in a smaller one those imports
     take the second core from the run's own jobs, and few of them, if any, are forked after them (an edit
-    of one equation has no job that draws: its report came 0.36 s sooner without them, medians of five
-    alternating pairs on the 2-core machine, 2026-12-24, reference 1.9-2.0 s)."""
+    of one equation has no job that draws: in built copies on the 2-core machine, five alternating
+    pairs, 2026-12-24, reference about 1.8 s, its report came 3.14-3.36 s after the command without
+    them against 3.32-3.72 s with them)."""
     alive = early is not None and early.proc.poll() is None
     jobs = _needrun(workflow)
     if not (_supported() and getattr(workflow, "local_exec", False)
