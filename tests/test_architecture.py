@@ -166,6 +166,50 @@ def test_every_public_api_resolves():
 
 # --- dependencies derived ---------------------------------------------------------------------------
 
+def _declared_distributions():
+    import tomllib
+
+    from packaging.requirements import Requirement
+
+    project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
+    reqs = project["dependencies"] + [r for extra in project.get("optional-dependencies", {}).values() for r in extra]
+    return {Requirement(r).name.lower().replace("_", "-") for r in reqs}
+
+
+def _imported_top_level(root):
+    """The top-level names of every import statement in the package's sources (any block, any depth)."""
+    names = set()
+    for path in root.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names.add(node.module.split(".")[0])
+    return names
+
+
+def test_every_library_the_package_imports_is_declared_in_pyproject():
+    """pyproject's dependencies (and extras) name the distribution of every third-party module that
+    src/grainbreak imports: pydantic came only through Snakemake's own requirements until Snakemake was
+    pinned to a version without them."""
+    from importlib.metadata import packages_distributions
+
+    dists = packages_distributions()
+    declared = _declared_distributions()
+    third_party = {n for n in _imported_top_level(REPO / "src" / "grainbreak")
+                   if n in dists and n not in sys.stdlib_module_names and n != "grainbreak"}
+    assert third_party >= {"numpy", "sympy", "pydantic", "snakemake"}  # the scan sees them
+    missing = {n: dists[n] for n in third_party
+               if not {d.lower().replace("_", "-") for d in dists[n]} & declared}
+    assert not missing, missing
+
+
+def test_the_dependency_scan_sees_an_undeclared_import(tmp_path):
+    (tmp_path / "m.py").write_text("def f():\n    import tabulate\n")
+    assert "tabulate" in _imported_top_level(tmp_path)
+    assert "tabulate" not in _declared_distributions()
+
+
 def test_no_rule_lists_source_files_by_hand():
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
         text = smk.read_text()

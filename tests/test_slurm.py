@@ -237,7 +237,11 @@ def test_every_job_went_through_slurm(slurm_build):
         assert job["comment"] == f"rule_{rule}" or job["comment"].startswith(f"rule_{rule}_wildcards_"), job
         assert job["state"] == ("CANCELLED" if jid == cancelled else "COMPLETED"), (jid, rule, job)
         log = next((b["work"] / ".snakemake/slurm_logs").glob(f"rule_{rule}/**/{jid}.log")).read_text(errors="replace")
-        assert f"rule {rule}:" in log and "--executor slurm-jobstep" in log, (jid, rule, log[-2000:])
+        # SLURM's log of the job: the rule as submitted (`rule X:`), then as run inside the allocation by
+        # the Snakemake that srun started there with the slurm-jobstep executor (`localrule X:`; the
+        # cancelled job: srun's step, terminated)
+        inside = "srun:" in log if jid == cancelled else re.search(rf"^localrule {rule}:", log, re.M)
+        assert re.search(rf"^rule {rule}:", log, re.M) and inside, (jid, rule, log[-2000:])
     assert len({jid for jid, _ in subs}) == len(subs)
     print(f"\nSLURM build: {len(subs)} SLURM jobs for {sum(expected.values())} Snakemake jobs (+1 retry of the cancelled "
           f"one) in {b['wall_s']:.0f} s wall; squeue states: "

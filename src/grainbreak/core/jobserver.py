@@ -87,8 +87,9 @@ SWITCH_ENV = "GRAINBREAK_JOB_SERVER"
 #: set inside a SLURM allocation, where every job runs in its own process (and no server is started)
 ALLOCATION_ENV = "SLURM_JOB_ID"
 #: what the first jobs of a cold build import (`derive` and `printed_closed_form`: numpy, yaml, sympy;
-#: Snakemake's preamble): the server imports these before it forks its first job
-FIRST_IMPORTS = ("numpy", "yaml", "sympy", "snakemake.iocontainers", "snakemake.logging")
+#: Snakemake's preamble, `from snakemake import script` and its logger, which unpickle the job's
+#: `snakemake` object): the server imports these before it forks its first job
+FIRST_IMPORTS = ("numpy", "yaml", "sympy", "snakemake.script", "snakemake.logging")
 #: what the server imports: the libraries most jobs import, FIRST_IMPORTS first; the rest it imports
 #: between jobs, one module at a time, while no job waits (grainbreak.core.forkserver)
 PRELOAD = FIRST_IMPORTS + ("matplotlib", "matplotlib.pyplot", "matplotlib.backends.backend_agg",

@@ -3,8 +3,8 @@ after a run that ran jobs, without the garbage collector's walks over what is al
 
 A `snakemake` command with nothing to do (the no-op, or a dry run of it) reads the workflow, builds the
 DAG, logs "Nothing to be done" and writes nothing but its log.  Python then tears the interpreter down:
-it frees the objects of every module Snakemake has loaded (its plugin registries, sqlalchemy and
-pydantic, docutils and jinja2, numpy for yte, ...) -- work that has no result.  Measured on this
+it frees the objects of every module Snakemake has loaded (its plugin registries, docutils and
+jinja2, numpy for yte, and from Snakemake 9.17 on sqlalchemy and pydantic, ...) -- work that has no result.  Measured on this
 machine with Snakemake 9.27.1, on a slow afternoon (README, "Build speed"): about a sixth of the
 no-op.  `quick_exit_after_noop()` (workflow/rules/common.smk, at parse time) ends such a process as
 grainbreak's jobs end (grainbreak.core.jobs.finish): every exit handler runs (Snakemake's log closed,

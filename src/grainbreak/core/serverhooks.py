@@ -116,7 +116,7 @@ def sparse_benchmark() -> SparseBenchmark | None:
     except ImportError:
         return None
     original = BenchmarkTimer.__dict__.get("__init__")
-    if not callable(original) or not callable(getattr(BenchmarkTimer, "_schedule", None)) \
+    if not callable(original) or not callable(getattr(BenchmarkTimer, "_action", None)) \
             or list(inspect.signature(original).parameters)[:3] != ["self", "pid", "bench_record"]:
         return None
     local = threading.local()
