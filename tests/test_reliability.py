@@ -250,6 +250,39 @@ def test_killed_build_is_refused_then_recovers_to_a_clean_build(clean_build, tmp
           f"refused after {refused_incomplete} of them: {interrupted_jobs}")
 
 
+def test_a_temporary_file_left_by_a_killed_writer_goes_when_its_job_runs_again(clean_build, tmp_path):
+    """A SIGKILL between write_text's writing and its move into place leaves PATH.PID.tmp next to the
+    output (seen once in the kill test above: results/derivation/derivation.tex.5632.tmp after the
+    recovery). Snakemake removes the outputs of a job it runs again, not that file; the job removes it
+    (grainbreak.core.jobs.remove_leftovers), so the results and the manifest are the clean build's."""
+    from repo_copy import clone_build
+
+    clean, _ = clean_build
+    work = clone_build(clean, tmp_path / "built")
+    left = work / "results" / "manifest.json.5632.tmp"
+    left.write_text("{half")
+    r = snakemake(work, "-j2", "-R", "manifest")
+    assert r.returncode == 0, r.output[-3000:]
+    assert not left.exists()
+    assert reproducible(tree_hashes(work / "results")) == reproducible(tree_hashes(clean / "results"))
+    assert (work / "results/manifest.json").read_bytes() == (clean / "results/manifest.json").read_bytes()
+
+
+def test_leftover_temporaries_are_write_texts_names_of_that_output_only(tmp_path):
+    from grainbreak.core import jobs, jsonio
+
+    out = tmp_path / "fig.json"
+    names = ["fig.json.12.tmp", "fig.json.7.tmp", "fig.json.x.tmp", "fig.json.12.tmp.bak", "fig.json2.3.tmp",
+             "other.json.12.tmp", "fig.json.tmp"]
+    for n in names:
+        (tmp_path / n).write_text("")
+    assert jsonio.leftover_temporaries(out) == [str(tmp_path / "fig.json.12.tmp"), str(tmp_path / "fig.json.7.tmp")]
+    assert jsonio.temporary_path(out) == f"{out}.{os.getpid()}.tmp"  # the name write_text uses
+    assert jobs.remove_leftovers([out, tmp_path / "missing" / "x.json"]) == [str(tmp_path / "fig.json.12.tmp"),
+                                                                              str(tmp_path / "fig.json.7.tmp")]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(set(names) - {"fig.json.12.tmp", "fig.json.7.tmp"})
+
+
 # --- a changed parameter ------------------------------------------------------------------------
 
 MODEL_JOBS = {"fig5_data", "sec3_data", "check_claims", "errata_report", "model_entries", "work_precision",

@@ -26,9 +26,10 @@ import time
 
 from . import jobserver
 from .errors import GrainbreakError, report_line
+from .jsonio import leftover_temporaries
 
 __all__ = ["TRACE_ENV", "COLLECTIONS", "SYMPY_CACHE", "NO_PROPERTY_LIST", "no_property_lists", "size_sympy_cache",
-           "start", "finish", "usage", "in_job", "Recording", "one_line_errors"]
+           "start", "finish", "usage", "in_job", "Recording", "one_line_errors", "remove_leftovers"]
 
 TRACE_ENV = "GRAINBREAK_TRACE"
 #: sympy's cache in a job: room for 100000 results per cached function instead of sympy's 1000.  The
@@ -144,6 +145,7 @@ def start(snakemake) -> dict:
     jobserver.delegate(getattr(snakemake, "threads", 1))
     _IN_JOB = True
     sys.stderr = open(snakemake.log[0], "w")
+    remove_leftovers(snakemake.output)
     sys.excepthook = one_line_errors(sys.stderr)
     params = snakemake.params
     cfg = json.loads(params.config) if "config" in params.keys() else {}
@@ -173,6 +175,20 @@ def start(snakemake) -> dict:
 
         atexit.register(dump)
     return cfg
+
+
+def remove_leftovers(outputs) -> list[str]:
+    """Remove the temporary files that an earlier run of this job, killed while it wrote, left next to
+    its outputs (grainbreak.core.jsonio.leftover_temporaries); Snakemake removes the outputs themselves
+    before it runs the job again, not those.  Only this job writes its outputs, so none of them is another
+    writer's.  Returns what it removed."""
+    removed = []
+    for out in outputs:
+        for tmp in leftover_temporaries(out):
+            with contextlib.suppress(FileNotFoundError):
+                os.remove(tmp)
+                removed.append(tmp)
+    return removed
 
 
 def usage(t0, **extra) -> dict:
