@@ -669,7 +669,7 @@ if sys.argv[1] == "sympy-first":
     import sympy
 if sys.argv[1] == "start":  # what every job script does first
     import types
-    jobs.start(types.SimpleNamespace(log=[os.path.join(os.path.dirname(sys.argv[0]), "log.txt")], params={{}}))
+    jobs.start(types.SimpleNamespace(log=[os.path.join(os.path.dirname(sys.argv[0]), "log.txt")], params={{}}, output=[]))
 else:
     jobs.size_sympy_cache()
     jobserver.delegate(1)

@@ -14,7 +14,7 @@ DRAW = """
 import inspect, json, sys, types
 from grainbreak.core import jobs
 if sys.argv[1] == "job":
-    jobs.start(types.SimpleNamespace(log=[sys.argv[2] + "/log.txt"], params={}))
+    jobs.start(types.SimpleNamespace(log=[sys.argv[2] + "/log.txt"], params={}, output=[]))
 from grainbreak.generated import loader as codegen
 from grainbreak.config import validate as config
 from grainbreak.outputs.figdata import sec3_data

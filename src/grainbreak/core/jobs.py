@@ -145,7 +145,7 @@ def start(snakemake) -> dict:
     jobserver.delegate(getattr(snakemake, "threads", 1))
     _IN_JOB = True
     sys.stderr = open(snakemake.log[0], "w")
-    remove_leftovers(getattr(snakemake, "output", ()))  # a stand-in object of a test may have none
+    remove_leftovers(snakemake.output)
     sys.excepthook = one_line_errors(sys.stderr)
     params = snakemake.params
     cfg = json.loads(params.config) if "config" in params.keys() else {}
