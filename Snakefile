@@ -8,6 +8,20 @@
 # with the captions of workflow/rules/report.smk.
 
 
+import os
+import sys
+
+# The workflow and its scripts import the grainbreak of *this* checkout (src/), whatever else is
+# installed (each script puts ../../src first on sys.path, see workflow/scripts/).
+sys.path.insert(0, os.path.join(workflow.basedir, "src"))
+
+from grainbreak.core.parsememo import memoize_parse
+
+# Snakemake's parse of each included rule file, memoized by content in .snakemake/grainbreak/ (every
+# command parses them all, a no-op included; grainbreak.core.parsememo).
+memoize_parse()
+
+
 report: "workflow/report/workflow.rst"
 
 

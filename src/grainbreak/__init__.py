@@ -42,7 +42,8 @@ contract in pyproject.toml, run by tests/test_architecture.py):
                (Snakemake's process after a no-op ends without the interpreter's teardown), jobserver
                (a local run's jobs forked from one process that has imported numpy, sympy, matplotlib),
                forkserver (that process), codecache (grainbreak's sources compiled once in it) and
-               serverhooks (the workflow's side: start it while the workflow is read, adopt it, stop it)
+               serverhooks (the workflow's side: start it while the workflow is read, adopt it, stop it),
+               parsememo (Snakemake's parse of each rule file, memoized by content)
 
 `paper` and `solve` are independent of each other, and so are `audit` and `verify`.  Each
 subpackage re-exports its small public API (`__all__`), imported lazily.  Code names map to the

@@ -8,10 +8,7 @@ import sys
 
 from snakemake.utils import update_config
 
-# The workflow and its scripts import the grainbreak of *this* checkout (src/), whatever else is
-# installed (each script puts ../../src first on sys.path, see workflow/scripts/).
-sys.path.insert(0, os.path.join(workflow.basedir, "src"))
-
+# The Snakefile puts this checkout's src/ first on sys.path (the grainbreak the workflow imports).
 # Everything imported here is light (no sympy, no numpy, no pydantic unless the config changed):
 # the workflow is parsed at every `snakemake` invocation, a no-op included.
 from grainbreak.audit.claims_file import load_claims
