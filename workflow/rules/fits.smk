@@ -11,6 +11,9 @@ rule fit:
         "results/logs/fits/{fit}.log",
     benchmark:
         "results/benchmarks/rules/fits/{fit}.tsv"
+    # with the studies' chunks, before their merges: at the default priority it came last, a 2 s job
+    # beside the short ones at the end of a cold build (one core idle for about 1.3 s of it)
+    priority: 1
     conda:
         "../envs/grainbreak.yaml"
     params:
