@@ -106,7 +106,8 @@ if workflow.is_main_process:
 def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
     directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
-    Memoized under the hash of src/ and of the script (finding the imports reads every module).
+    Memoized under the hash of src/ and of the script (finding the imports reads every module), with
+    each file's name in src/ (27 rules: 0.03 s -> 0.017 s of every parse when they were computed).
     Listed as one file, .snakemake/grainbreak/code_inputs/<script>.json, that names them with
     their sha256 and has the mtime of the newest (grainbreak.core.imports.stamp): Snakemake
     re-runs the rule exactly when it would with the files as inputs, and each parse, a no-op
@@ -115,17 +116,21 @@ def code(script):
     own Snakemake reads it as made.
     """
     path = os.path.join(workflow.basedir, "workflow", "scripts", script)
-    key = digest(SOURCE_DIGEST, path, file_digest(path), os.getcwd())
-    files = MEMO.get("code", key)
-    if files is None:
+    key = digest(
+        "files, names in src", SOURCE_DIGEST, path, file_digest(path), os.getcwd()
+    )
+    found = MEMO.get("code", key)
+    if found is None:
         files = closure([path])
-        MEMO.put("code", key, files)
+        # each file's name relative to src/ (its key in SOURCE_FILES), kept with it
+        found = [[f, os.path.relpath(os.path.abspath(f), SRC)] for f in files]
+        MEMO.put("code", key, found)
+    files = [f for f, _ in found]
     made = os.path.join(CODE_STAMPS, script.removesuffix(".py") + ".json")
     if not workflow.is_main_process and os.path.exists(made):
         return made
     about = f"the source files workflow/scripts/{script} imports (common.smk, code)"
-    rel = {f: os.path.relpath(os.path.abspath(f), SRC) for f in files}
-    digests = {f: SOURCE_FILES.get(r) for f, r in rel.items()}
+    digests = {f: SOURCE_FILES.get(r) for f, r in found}
     # a file that is not a module of src/ as it is now: the rule lists the files themselves
     if None in digests.values():
         return files
