@@ -111,9 +111,12 @@ def memoize_parse(root: str = WORKFLOW_MEMO):
         code, count = fresh()
         # the memo keeps one parse per path: the one of the file as it is now
         prefix = path_prefix(name)
-        for old in memo.keys(KIND):
-            if old.startswith(prefix) and old != key:
-                memo.remove(KIND, old)
+        try:
+            for old in memo.keys(KIND):
+                if old.startswith(prefix) and old != key:
+                    memo.remove(KIND, old)
+        except OSError:  # an unreadable memo: the old entries stay, the parse is stored as usual
+            pass
         memo.put(KIND, key, {"code": code, "rulecount": count, "linemap": {str(k): v for k, v in linemap.items()}})
         return code, count
 
