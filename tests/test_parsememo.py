@@ -84,9 +84,9 @@ def test_an_edited_file_a_new_rule_count_or_a_broken_entry_is_parsed_afresh(memo
     # a shell override is part of the key too
     assert _parse(parse, rules, shell="true") == _parse(original, rules, shell="true")
     # a broken entry: parsed afresh, and stored whole again
-    key = memo.keys(parsememo.KIND)[0]
-    path = Path(memo._path(parsememo.KIND, key))
-    for broken in ("{not json", json.dumps({"code": 1, "rulecount": "x", "linemap": []})):
+    (path,) = (tmp_path / "memo" / parsememo.KIND).rglob("*.json")
+    for broken in ("{not json", json.dumps({"code": 1, "rulecount": "x", "linemap": []}),
+                   json.dumps({"code": "x = 1", "rulecount": 1, "linemap": {"one": 1}})):
         path.write_text(broken)
         assert _parse(parse, rules, shell="true") == _parse(original, rules, shell="true")
         assert json.loads(path.read_text())["code"] == _parse(original, rules, shell="true")[0]

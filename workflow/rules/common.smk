@@ -107,7 +107,8 @@ def code(script):
     """A rule's code inputs: the source files of every grainbreak module its script imports,
     directly or not (grainbreak.core.imports: read from the imports, never typed by hand).
     Memoized under the hash of src/ and of the script (finding the imports reads every module), with
-    each file's name in src/ (27 rules: 0.03 s -> 0.017 s of every parse when they were computed).
+    each file's name in src/ (computing those names took 0.03 s of every parse over the 27 calls; with
+    them kept, the calls take 0.017 s).
     Listed as one file, .snakemake/grainbreak/code_inputs/<script>.json, that names them with
     their sha256 and has the mtime of the newest (grainbreak.core.imports.stamp): Snakemake
     re-runs the rule exactly when it would with the files as inputs, and each parse, a no-op

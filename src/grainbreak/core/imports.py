@@ -20,6 +20,8 @@ import os
 import re
 from functools import lru_cache
 
+from .jsonio import temporary_path
+
 __all__ = ["SRC", "module_file", "import_statements", "imports_of", "closure", "module_name", "stamp"]
 
 SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # .../src
@@ -189,7 +191,7 @@ def stamp(path: str, files: dict, about: str = "") -> bool:
             same = False
         if not same:
             os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-            tmp = f"{path}.{os.getpid()}.tmp"
+            tmp = temporary_path(path)
             with open(tmp, "w", encoding="utf-8") as fh:
                 fh.write(text)
             os.replace(tmp, path)

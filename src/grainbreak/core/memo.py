@@ -15,6 +15,8 @@ import hashlib
 import json
 import os
 
+from .jsonio import temporary_path
+
 __all__ = ["digest", "file_digest", "file_digests", "tree_digest", "Memo", "WORKFLOW_MEMO"]
 
 #: the workflow's memo, relative to the directory Snakemake runs in (next to its own .snakemake state)
@@ -77,7 +79,7 @@ class Memo:
         path = self._path(kind, key)
         try:
             os.makedirs(os.path.dirname(path), exist_ok=True)
-            tmp = f"{path}.{os.getpid()}.tmp"
+            tmp = temporary_path(path)
             with open(tmp, "w", encoding="utf-8") as fh:
                 json.dump(value, fh, sort_keys=True)
             os.replace(tmp, path)

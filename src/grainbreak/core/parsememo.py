@@ -1,8 +1,8 @@
 """Snakemake's parse of each rule file, memoized by content (installed by the Snakefile).
 
 Every `snakemake` command, a no-op included, turns each rule file into Python code with
-`snakemake.parser.parse` (a tokenizer and an automaton over every token: about 0.2 s of CPU for the
-workflow's 13 included files on a slow host) before it compiles and runs it.  That parse is a function
+`snakemake.parser.parse` (a tokenizer and an automaton over every token: 0.17-0.20 s of CPU for the
+Snakefile and its 13 included files on a slow host, in-process) before it compiles and runs it.  That parse is a function
 of the file's text, the file's path (the code names it), the rule count it starts from, the shell
 command that may override every `shell:` (`overwrite_shellcmd`) and the parser itself; nothing else
 of the workflow enters it (`Snakefile` reads the file through the workflow's source cache, and the rule
@@ -71,7 +71,7 @@ def parse_key(identity: str, path: str, data: bytes, rulecount, overwrite_shellc
 def _valid(value) -> bool:
     return (isinstance(value, dict) and isinstance(value.get("code"), str)
             and isinstance(value.get("rulecount"), int) and isinstance(value.get("linemap"), dict)
-            and all(isinstance(v, int) for v in value["linemap"].values()))
+            and all(isinstance(k, str) and k.isdigit() and isinstance(v, int) for k, v in value["linemap"].items()))
 
 
 def memoize_parse(root: str = WORKFLOW_MEMO):
