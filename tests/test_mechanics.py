@@ -8,6 +8,7 @@ import sympy as sp
 
 from grainbreak.audit import mechanics, micropolar
 from grainbreak.audit.claims import evaluate_claims, load_claims
+from grainbreak.audit.indices import ctx_sec3
 from grainbreak.audit.mechanics_impact import elastic_stage_numbers, energy_numbers, equilibrium_numbers
 from grainbreak.audit.sec3 import OMEGA_AT_S, sec3_effect
 from grainbreak.core.paths import PAPER_DIR
@@ -185,6 +186,61 @@ def test_11_12_hold_for_centrosymmetric_phi_only():
     for part in ("sigma", "mu"):
         assert all(sp.expand(v.subs(odd)) == 0 for v in pc[part].values())
         assert any(sp.expand(v.subs({x: 0 for x in a + b if x != a[0]})) != 0 for v in pc[part].values())
+
+
+@pytest.mark.parametrize("order", [4, 1])
+def test_phi_coupling_agrees_with_a_quadrature_of_psi(order):
+    """phi_coupling's differences (d psi / d x minus (11) or (12)) against the same differences computed
+    another way at random values of every symbol: psi and the printed integrals by an M-point trapezoid
+    rule in theta (exact for a trigonometric polynomial of degree < M), d psi / d x by a central
+    difference (exact for psi, which is quadratic, up to rounding)."""
+    import numpy as np
+
+    pc = micropolar.phi_coupling(order)
+    a, b = pc["harmonics"]
+    n_s = ctx_sec3()["n"]
+    omega = sp.Symbol("omega", real=True)
+    du_n = micropolar.homogeneous_contact(n_s, 0, "eps_pn", "kappa_p")[0].subs(omega, 0)
+    du_s, dw = (e.subs(omega, 0) for e in micropolar.homogeneous_contact(n_s, 0, "eps_pt", "kappa_p")[1:])
+    (thc,) = n_s[1].free_symbols
+    names = sorted(set().union(*(v.free_symbols for part in ("sigma", "mu") for v in pc[part].values()),
+                               du_n.free_symbols, du_s.free_symbols, dw.free_symbols,
+                               {S(k) for k in ("R", "V", "N", "kn", "kt", "kr")}) - {thc}, key=str)
+    rng = np.random.default_rng(7)
+    val = {s: float(rng.uniform(0.3, 1.7)) for s in names}
+    val.update({h: float(rng.uniform(-0.3, 0.3)) for h in a + b})  # the harmonics of Phi, Phi > 0
+    M = 64
+    theta = 2 * np.pi * np.arange(M) / M
+    R, V, N, kn, kt, kr = (val[S(k)] for k in ("R", "V", "N", "kn", "kt", "kr"))
+    phi = N / (2 * np.pi) * (1 + sum(val[a[k - 1]] * np.cos(k * theta) + val[b[k - 1]] * np.sin(k * theta)
+                                     for k in range(1, order + 1)))
+    quad = lambda f: float(np.sum(phi * f) * 2 * np.pi / M)  # noqa: E731
+    n = (-np.sin(theta), np.cos(theta))
+    t = (np.cos(theta), np.sin(theta))
+    fns = [sp.lambdify([thc] + names, e, "numpy") for e in (du_n, du_s, dw)]
+
+    def psi(v):
+        args = [v[s] for s in names]
+        dn, ds, dr = (np.broadcast_to(f(theta, *args), theta.shape) for f in fns)
+        return quad(kn * dn**2 + kt * ds**2 + kr * R**2 * dr**2) / (4 * V)
+
+    def d_psi(x, h=1e-3):
+        return (psi({**val, x: val[x] + h}) - psi({**val, x: val[x] - h})) / (2 * h)
+
+    sym = lambda name: val[sp.Symbol(name, real=True)]  # noqa: E731
+    ee = {(k, l): sym(f"eps{k}{l}") - sym(f"eps_pn{k}{l}") for k, l in micropolar.IJ}
+    et = {(k, l): sym(f"eps{k}{l}") - sym(f"eps_pt{k}{l}") for k, l in micropolar.IJ}
+    ke = {k: sym(f"kappa{k}") - sym(f"kappa_p{k}") for k in (1, 2)}
+    for i, j in micropolar.IJ:
+        printed = 2 * R**2 / V * sum(kn * ee[k, l] * quad(n[i - 1] * n[j - 1] * n[k - 1] * n[l - 1])
+                                     + kt * et[k, l] * quad(t[i - 1] * n[j - 1] * t[k - 1] * n[l - 1])
+                                     for k, l in micropolar.IJ)
+        want = d_psi(sp.Symbol(f"eps{i}{j}", real=True)) - printed
+        assert float(pc["sigma"][i, j].subs(val)) == pytest.approx(want, rel=1e-7, abs=1e-9)
+    for i in (1, 2):
+        printed = 2 * R**4 / V * (kt + kr) * sum(ke[j] * quad(n[i - 1] * n[j - 1]) for j in (1, 2))
+        want = d_psi(sp.Symbol(f"kappa{i}", real=True)) - printed
+        assert float(pc["mu"][(i,)].subs(val)) == pytest.approx(want, rel=1e-7, abs=1e-9)
 
 
 def test_disc3_fabric_is_anisotropic_and_lowers_the_stress(cfg, setup):

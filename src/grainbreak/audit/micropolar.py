@@ -127,38 +127,26 @@ def ring_integral(expr):
     return _integrate_poly(_ring_poly(expr))
 
 
-def _linear_parts(expr, variables):
-    """{v: coefficient} of an expression linear in `variables` (trigonometric coefficients)."""
-    return {v: sp.expand(expr).coeff(v) for v in variables}
-
-
 def phi_coupling(order=4):
     """(11)-(12) for Phi = N/(2 pi) [1 + sum_k (a_k cos k th + b_k sin k th)], k <= order: the stress and
     couple stress from psi = (1/2V) int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 minus the printed
     forms (11), (12) with the same Phi.  Returns {'sigma': {(i, j): diff}, 'mu': {(i,): diff}, 'harmonics':
     (a, b), 'coupling_ok': whether diff = (2R^3 kt/V)(kappa - kappa^p)_k int t_i n_j n_k Phi (resp. for mu)}.
-    psi is quadratic, so sigma_ij = (1/2V) int Phi [kn du_en d du_en / d eps_ij + kt du_et d du_et / d eps_ij],
-    integrated coefficient by coefficient (each a short trigonometric polynomial times one harmonic)."""
-    n, t = ctx_sec3()["n"], ctx_sec3()["t"]
+    psi is quadratic, so sigma_ij = (1/2V) int Phi [kn du_en d du_en / d eps_ij + kt du_et d du_et / d eps_ij].
+
+    The algebra is exact and done in one polynomial ring over the rationals (sympy's `ring`), whose
+    generators are sin theta_c, cos theta_c, 1/V and every symbol of (8)-(12) and of Phi: each integrand
+    is a polynomial in sin, cos, integrated monomial by monomial (int_0^{2 pi} sin^p cos^q is a rational
+    times pi, so N/(2 pi) times it is a rational times N), and the differences are compared in the ring.
+    The result is the expression that sympy's expand of the same sums gives (the same srepr, orders 1, 2
+    and 4), in a sixth of the CPU time: 0.19-0.27 s against 1.17-1.34 s, three runs each with sympy's
+    cache cleared, on a slow host (2026-12-24).  tests/test_mechanics.py checks it against a quadrature
+    at random values."""
     R, V, N, kn, kt, kr = (S(k) for k in ("R", "V", "N", "kn", "kt", "kr"))
     a = sp.symbols(f"a1:{order + 1}", real=True)
     b = sp.symbols(f"b1:{order + 1}", real=True)
-    harmonics = [(sp.Integer(1), sp.Integer(1))] + [(a[k - 1], sp.cos(k * THC)) for k in range(1, order + 1)] + \
-        [(b[k - 1], sp.sin(k * THC)) for k in range(1, order + 1)]
-
-    # int Phi f d theta for a trigonometric polynomial f: f and each harmonic as polynomials in sin, cos
-    # (each harmonic converted once), their products integrated term by term; one integral per f
-    hpolys = [(w, _ring_poly(h)) for w, h in harmonics]
-    seen = {}
-
-    def phi_int(f):
-        f = sp.expand(f)
-        if f not in seen:
-            fp = _ring_poly(f)
-            seen[f] = N / (2 * sp.pi) * sum(w * _integrate_poly(fp * hp) for w, hp in hpolys)
-        return seen[f]
-
     omega = sp.Symbol("omega", real=True)
+    n = ctx_sec3()["n"]
     du_n = homogeneous_contact(n, 0, "eps_pn", "kappa_p")[0].subs(omega, 0)
     du_s, dw = (e.subs(omega, 0) for e in homogeneous_contact(n, 0, "eps_pt", "kappa_p")[1:])
     eps, kap = _eps(), {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
@@ -166,29 +154,66 @@ def phi_coupling(order=4):
     et = {ij: eps[ij] - sp.Symbol(f"eps_pt{ij[0]}{ij[1]}", real=True) for ij in IJ}
     ke = {i: kap[i] - sp.Symbol(f"kappa_p{i}", real=True) for i in (1, 2)}
     springs = ((kn, du_n), (kt, du_s), (kr * R**2, dw))
-    allvars = sorted(set().union(*(e.free_symbols for _, e in springs)) - {R, THC}, key=str)
-    parts = [(k, _linear_parts(e, allvars)) for k, e in springs]
+
+    v_inv = sp.Dummy("V_inv")
+    names = set(a) | set(b) | {N, R, kn, kt, kr}
+    for e in [e for _, e in springs] + [*ee.values(), *et.values(), *ke.values()]:
+        names |= e.free_symbols
+    names = [_SN, _CS, v_inv] + sorted(names - {THC}, key=str)
+    ring, *gens = sp.ring(names, sp.QQ)
+    g = dict(zip(names, gens))
+    trig = {sp.sin(THC): _SN, sp.cos(THC): _CS}
+
+    def poly(e):  # a polynomial in sin, cos of multiples of theta_c and the symbols, as a ring element
+        return ring.from_expr(sp.expand(sp.expand_trig(e)).xreplace(trig))
+
+    phi = 1 + sum(g[a[k - 1]] * poly(sp.cos(k * THC)) + g[b[k - 1]] * poly(sp.sin(k * THC))
+                  for k in range(1, order + 1))
+    weights = {}
+
+    def phi_int(f):  # int_0^{2 pi} Phi f d theta_c, f a ring element
+        out = {}
+        for mon, c in (f * phi).items():
+            p, q = mon[0], mon[1]
+            if p % 2 or q % 2:
+                continue
+            if (p, q) not in weights:  # N/(2 pi) int sin^p cos^q: a rational times N
+                weights[p, q] = sp.QQ.convert(_ring_monomial(p, q) / (2 * sp.pi))
+            key = (0, 0) + mon[2:]
+            out[key] = out.get(key, 0) + c * weights[p, q]
+        return ring.from_dict({k: c for k, c in out.items() if c}) * g[N]
+
+    ring_springs = [(poly(k), poly(e)) for k, e in springs]
 
     def conjugate(x):  # d psi / d x, x = eps_ij or kappa_i
-        return sum(k * sum(var * phi_int(sp.expand(cf * lin[x])) for var, cf in lin.items() if cf != 0)
-                   for k, lin in parts if lin.get(x, 0) != 0) / (2 * V)
+        terms = (k * phi_int(du * du.diff(g[x])) for k, du in ring_springs if du.diff(g[x]) != 0)
+        return sum(terms, ring.zero) * g[v_inv] / 2
 
-    ni, ti = (lambda k: n[k - 1]), (lambda k: t[k - 1])
+    E, T, K = ({k: poly(v) for k, v in d.items()} for d in (ee, et, ke))
+    Rg, kng, ktg, krg, vi = g[R], g[kn], g[kt], g[kr], g[v_inv]
+    SN, CS = g[_SN], g[_CS]
+    nr, tr = (-SN, CS), (CS, SN)  # n and t of ctx_sec3 in the ring
+    ni, ti = (lambda k: nr[k - 1]), (lambda k: tr[k - 1])
+
+    def expr(p):  # the ring element as the expanded sympy expression, 1/V for its generator
+        return p.as_expr().xreplace({v_inv: 1 / V})
+
     out = {"sigma": {}, "mu": {}, "harmonics": (a, b)}
     ok = True
     for i, j in IJ:
-        printed = 2 * R**2 / V * sum(kn * ee[k, l] * phi_int(ni(i) * ni(j) * ni(k) * ni(l))
-                                     + kt * et[k, l] * phi_int(ti(i) * ni(j) * ti(k) * ni(l)) for k, l in IJ)
-        diff = sp.expand(conjugate(eps[i, j]) - printed)
-        want = 2 * R**3 * kt / V * sum(ke[k] * phi_int(ti(i) * ni(j) * ni(k)) for k in (1, 2))
-        ok &= sp.expand(diff - want) == 0
-        out["sigma"][i, j] = diff
+        printed = 2 * Rg**2 * vi * sum((kng * E[k, l] * phi_int(ni(i) * ni(j) * ni(k) * ni(l))
+                                        + ktg * T[k, l] * phi_int(ti(i) * ni(j) * ti(k) * ni(l)) for k, l in IJ),
+                                       ring.zero)
+        diff = conjugate(eps[i, j]) - printed
+        want = 2 * Rg**3 * ktg * vi * sum((K[k] * phi_int(ti(i) * ni(j) * ni(k)) for k in (1, 2)), ring.zero)
+        ok &= diff == want
+        out["sigma"][i, j] = expr(diff)
     for i in (1, 2):
-        printed = 2 * R**4 / V * (kt + kr) * sum(ke[j] * phi_int(ni(i) * ni(j)) for j in (1, 2))
-        diff = sp.expand(conjugate(kap[i]) - printed)
-        want = 2 * R**3 * kt / V * sum(et[k, l] * phi_int(ti(k) * ni(l) * ni(i)) for k, l in IJ)
-        ok &= sp.expand(diff - want) == 0
-        out["mu"][(i,)] = diff
+        printed = 2 * Rg**4 * vi * (ktg + krg) * sum((K[j] * phi_int(ni(i) * ni(j)) for j in (1, 2)), ring.zero)
+        diff = conjugate(kap[i]) - printed
+        want = 2 * Rg**3 * ktg * vi * sum((T[k, l] * phi_int(ti(k) * ni(l) * ni(i)) for k, l in IJ), ring.zero)
+        ok &= diff == want
+        out["mu"][(i,)] = expr(diff)
     out["coupling_ok"] = bool(ok)
     return out
 
