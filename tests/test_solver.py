@@ -379,3 +379,45 @@ def test_newton_evaluates_each_iterate_once(cfg, mod, monkeypatch, rotations):
     run(p, dmax=3 * closed(mod, p).Delta_b, steps=40, rotations=rotations)
     assert newton_call[0] > 40 and sum(iterations) >= 3  # the line search was used
     assert not repeats
+
+
+def test_condition_number_is_numpys():
+    """newton.condition_number gives np.linalg.cond's float, bit for bit, for matrices well and badly
+    conditioned, singular and zero, and NaN where np.linalg.cond gives NaN."""
+    rng = np.random.default_rng(3)
+    mats = []
+    for n in (3, 6, 9, 12):
+        A = rng.standard_normal((n, n))
+        mats += [A, A @ A.T, A @ np.diag(10.0 ** -np.arange(n)) @ A.T]
+        S = A.copy()
+        S[-1] = S[0]  # singular: rank n - 1
+        mats += [S, np.zeros((n, n)), np.diag([1.0] * (n - 1) + [1e-320])]
+    for K in mats:
+        want = np.linalg.cond(K)
+        got = newton.condition_number(K)
+        assert isinstance(got, float)
+        assert got == float(want) or (math.isinf(got) and math.isinf(want)), (K, got, want)
+    K = np.eye(4)
+    K[1, 2] = np.nan
+    try:
+        want = np.linalg.cond(K)
+    except np.linalg.LinAlgError:
+        with pytest.raises(np.linalg.LinAlgError):
+            newton.condition_number(K)
+    else:
+        assert math.isnan(want) and math.isnan(newton.condition_number(K))
+
+
+@pytest.mark.parametrize("rotations", ["locked", "free"])
+def test_solve_is_the_same_with_numpys_condition_number(cfg, mod, monkeypatch, rotations):
+    """A solve that slides, opens and rolls gives the same bytes (every recorded array, the tangent's
+    condition numbers included) whether Newton reads newton.condition_number or np.linalg.cond."""
+    p = pset(cfg, "fig7_beta0.6")
+    dmax = 3 * closed(mod, p).Delta_b
+    ours = run(p, dmax=dmax, steps=40, rotations=rotations)
+    monkeypatch.setattr(newton, "condition_number", lambda K: float(np.linalg.cond(K)))
+    numpys = run(p, dmax=dmax, steps=40, rotations=rotations)
+    for name in ("Delta_push", "F", "q", "forces", "residual", "iterations", "tangent_cond", "sliding",
+                 "rolling", "open"):
+        assert getattr(ours, name).tobytes() == getattr(numpys, name).tobytes(), name
+    assert np.isfinite(ours.tangent_cond).any()

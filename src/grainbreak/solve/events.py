@@ -48,7 +48,7 @@ from ..core.errors import ConfigError
 from ..model.choices import BROKEN_HISTORY
 from .incremental import check_inputs
 from .kinematics import Q_NAMES
-from .newton import COND_MAX, equilibrate_robust
+from .newton import COND_MAX, condition_number, equilibrate_robust
 from .release import check_release, release
 from .results import EventPath, State
 
@@ -87,7 +87,7 @@ class _Path:
         m = self.m
         K, kb, rc, Ds, cs = m.system(modes, pt.sp, pt.wp, broken)
         try:
-            if np.linalg.cond(K) > COND_MAX:
+            if condition_number(K) > COND_MAX:
                 return None
             v = np.linalg.solve(K, kb)          # dq/ds  (dq/dDelta = -K^-1 kb)
         except np.linalg.LinAlgError:
@@ -303,7 +303,7 @@ def _reequilibrate(model, path, Delta, q, sp0, wp0, pt_b):
         prev = modes
         K, kb, rc, Ds, cs = model.system(modes, sp0, wp0, True)
         try:
-            if np.linalg.cond(K) > COND_MAX:
+            if condition_number(K) > COND_MAX:
                 prev = None
                 break
             qk = np.linalg.solve(K, -(kb * Delta + rc))
@@ -345,7 +345,7 @@ def _fallback(model, pt, modes, broken, dmax):
     new = model.trial_modes(st.g, pt.sp, pt.wp, broken)
     K, kb, rc, Ds, cs = model.system(new, pt.sp, pt.wp, broken)
     v = (st.q - pt.q) / h
-    if np.linalg.cond(K) < COND_MAX:
+    if condition_number(K) < COND_MAX:
         v = np.linalg.solve(K, kb)
     gr = np.einsum("cij,j->ci", model.B, v) - model.b
     fr = np.einsum("cij,cj->ci", Ds, gr)

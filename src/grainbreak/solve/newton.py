@@ -26,7 +26,8 @@ import numpy as np
 
 from ..core.errors import SolverError
 
-__all__ = ["RES_TOL", "RES_ACCEPT", "COND_MAX", "CRIT_TOL", "equilibrate", "equilibrate_robust", "locate",
+__all__ = ["RES_TOL", "RES_ACCEPT", "COND_MAX", "CRIT_TOL", "condition_number", "equilibrate", "equilibrate_robust",
+           "locate",
            "shorten"]
 
 RES_TOL = 1e-12      # Newton: max |residual| / force scale
@@ -35,6 +36,20 @@ COND_MAX = 1e12      # tangent condition number above which it is called singula
 CRIT_TOL = 1e-13     # criterion functions g = value / strength - 1 at the located breakage
 MAXIT = 100
 NONMONO = 10         # non-monotone Newton steps allowed per solve
+
+
+def condition_number(K):
+    """``np.linalg.cond(K)``, the 2-norm condition number (largest over smallest singular value): the
+    same float from the same singular values, without the wrapper's error-state and NaN bookkeeping.
+    It is inf where the smallest singular value is 0 (``np.linalg.cond`` turns x/0 and 0/0 into inf
+    too) and NaN where the singular values are NaN (a K with NaN entries: NaN there too).  Called at
+    every Newton iteration: for 6x6 to 12x12 matrices it took 28-39 microseconds against 52-61 for
+    ``np.linalg.cond`` (timeit, 2026-12-24), which was 2 % of a cold build's CPU (py-spy)."""
+    s = np.linalg.svd(K, compute_uv=False)
+    big, small = float(s[0]), float(s[-1])
+    if small > 0:
+        return big / small
+    return math.inf if small == 0 else math.nan
 
 
 def shorten(dq, radius):
@@ -57,7 +72,7 @@ def equilibrate(asm, base, Delta, guess, broken):
     for it in range(MAXIT + 1):
         st, r, K, K_el = ahead if ahead is not None else asm.evaluate(q, Delta, base, broken)
         ahead = None
-        cond = np.linalg.cond(K)
+        cond = condition_number(K)
         st.cond = float(cond) if math.isfinite(cond) else float("inf")
         st.iterations = it
         if not np.all(np.isfinite(st.f)) or not math.isfinite(st.residual):
@@ -73,7 +88,7 @@ def equilibrate(asm, base, Delta, guess, broken):
             # e.g. disc 4 when both its contacts slide and roll: a kink of the return mapping (a
             # perturbation makes one of them stick) rather than a mechanism -- unless the stick
             # predictor is singular too
-            cond_el = np.linalg.cond(K_el)
+            cond_el = condition_number(K_el)
             if not math.isfinite(cond_el) or cond_el > COND_MAX:
                 raise SolverError(asm.step, asm.suspects(st, K),
                                   f"singular tangent (condition number {cond:.3g}, stick predictor "
