@@ -23,7 +23,7 @@ from ..symbolic.symbols import S
 from .indices import THC, X1, X2, ctx_sec3
 
 __all__ = ["E3", "rigid_rotation", "dissipation_7", "homogeneous_contact", "kappa_factor", "compatibility",
-           "ring_integral", "phi_coupling", "disc3_fabric", "isotropic_fabric", "areal_strain", "gauge_spacing", "fl_sign"]
+           "ring_integral", "psi_conjugates", "phi_coupling", "disc3_fabric", "isotropic_fabric", "areal_strain", "gauge_spacing", "fl_sign"]
 
 E3 = {(1, 2): 1, (2, 1): -1, (1, 1): 0, (2, 2): 0}
 IJ = ((1, 1), (1, 2), (2, 1), (2, 2))
@@ -127,6 +127,68 @@ def ring_integral(expr):
     return _integrate_poly(_ring_poly(expr))
 
 
+class _Sec3Ring:
+    """Sec. 3's integrals, exact, in one polynomial ring over the rationals (sympy's `ring`), whose
+    generators are sin theta_c, cos theta_c, 1/V and the given symbols.  An integrand (a polynomial in
+    sin, cos of multiples of theta_c and the symbols) is a ring element; `phi_int(f)` = int_0^{2 pi} Phi f
+    d theta_c, monomial by monomial (int sin^p cos^q is a rational times pi, so N/(2 pi) times it is a
+    rational times N), for Phi = N/(2 pi) times `phi` (1: isotropic); `expr(p)` is the ring element as
+    sympy's expanded expression, with 1/V for its generator.  In place of sympy's expand of the same sums:
+    the same expressions, without the expression trees in between."""
+
+    def __init__(self, symbols):
+        self.v_inv = sp.Dummy("V_inv")
+        names = [_SN, _CS, self.v_inv] + sorted(set(symbols) - {THC}, key=str)
+        self.ring, *gens = sp.ring(names, sp.QQ)
+        self.g = dict(zip(names, gens))
+        self.phi = self.ring.one
+        self._weights = {}
+
+    def poly(self, e):
+        return self.ring.from_expr(sp.expand(sp.expand_trig(e)).xreplace({sp.sin(THC): _SN, sp.cos(THC): _CS}))
+
+    def phi_int(self, f):
+        out = {}
+        for mon, c in (f * self.phi).items():
+            p, q = mon[0], mon[1]
+            if p % 2 or q % 2:
+                continue
+            if (p, q) not in self._weights:  # int sin^p cos^q / (2 pi): a rational
+                self._weights[p, q] = sp.QQ.convert(_ring_monomial(p, q) / (2 * sp.pi))
+            key = (0, 0) + mon[2:]
+            out[key] = out.get(key, 0) + c * self._weights[p, q]
+        return self.ring.from_dict({k: c for k, c in out.items() if c}) * self.g[S("N")]
+
+    def expr(self, p):
+        return p.as_expr().xreplace({self.v_inv: 1 / S("V")})
+
+
+def _springs():
+    """(8)-(10) at omega = 0: ((kn, du_en with eps^pn), (kt, du_et with eps^pt), (kr R^2, dw_e))."""
+    n, omega = ctx_sec3()["n"], sp.Symbol("omega", real=True)
+    du_n = homogeneous_contact(n, 0, "eps_pn", "kappa_p")[0]
+    du_s, dw = homogeneous_contact(n, 0, "eps_pt", "kappa_p")[1:]
+    return tuple((k, e.subs(omega, 0)) for k, e in ((S("kn"), du_n), (S("kt"), du_s), (S("kr") * S("R")**2, dw)))
+
+
+def psi_conjugates():
+    """The reference of (11)-(12): sigma_ij = d psi / d eps_ij and mu_i = d psi / d kappa_i at omega = 0
+    for psi = (1/2V) int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 with the isotropic Phi = N/(2 pi)
+    and (8)-(10) (normal part with eps^pn, tangential part with eps^pt): {'sigma': {(i, j): expanded
+    expression}, 'mu': {(i,): ...}}.  psi and its derivatives in _Sec3Ring: the expressions that sympy's
+    diff of the integrated psi, expanded, gives (the same srepr), in 0.05 s against 0.8 s of CPU."""
+    springs = _springs()  # omega = 0 before d / d eps, d / d kappa or after: the same
+    ring = _Sec3Ring(set().union(*(e.free_symbols | k.free_symbols for k, e in springs)) | {S("N")})
+    g = ring.g
+    psi = ring.phi_int(sum((ring.poly(k) * ring.poly(e)**2 for k, e in springs), ring.ring.zero)) * g[ring.v_inv] / 4
+
+    def conj(x):
+        return ring.expr(psi.diff(g[x]))
+
+    eps, kap = _eps(), {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
+    return {"sigma": {ij: conj(eps[ij]) for ij in IJ}, "mu": {(i,): conj(kap[i]) for i in (1, 2)}}
+
+
 def phi_coupling(order=4):
     """(11)-(12) for Phi = N/(2 pi) [1 + sum_k (a_k cos k th + b_k sin k th)], k <= order: the stress and
     couple stress from psi = (1/2V) int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 minus the printed
@@ -134,86 +196,53 @@ def phi_coupling(order=4):
     (a, b), 'coupling_ok': whether diff = (2R^3 kt/V)(kappa - kappa^p)_k int t_i n_j n_k Phi (resp. for mu)}.
     psi is quadratic, so sigma_ij = (1/2V) int Phi [kn du_en d du_en / d eps_ij + kt du_et d du_et / d eps_ij].
 
-    The algebra is exact and done in one polynomial ring over the rationals (sympy's `ring`), whose
-    generators are sin theta_c, cos theta_c, 1/V and every symbol of (8)-(12) and of Phi: each integrand
-    is a polynomial in sin, cos, integrated monomial by monomial (int_0^{2 pi} sin^p cos^q is a rational
-    times pi, so N/(2 pi) times it is a rational times N), and the differences are compared in the ring.
-    The result is the expression that sympy's expand of the same sums gives (the same srepr, orders 1, 2
-    and 4), in a sixth of the CPU time: 0.19-0.27 s against 1.17-1.34 s, three runs each with sympy's
-    cache cleared, on a slow host (2026-12-24).  tests/test_mechanics.py checks it against a quadrature
-    at random values."""
-    R, V, N, kn, kt, kr = (S(k) for k in ("R", "V", "N", "kn", "kt", "kr"))
+    The algebra is done in _Sec3Ring, the differences compared there.  The result is the expression that
+    sympy's expand of the same sums gives (the same srepr, orders 1, 2 and 4), in a sixth of the CPU
+    time: 0.19-0.27 s against 1.17-1.34 s, three runs each with sympy's cache cleared, on a slow host
+    (2026-12-24).  tests/test_mechanics.py checks it against a quadrature at random values."""
+    R, N, kt, kr = (S(k) for k in ("R", "N", "kt", "kr"))
     a = sp.symbols(f"a1:{order + 1}", real=True)
     b = sp.symbols(f"b1:{order + 1}", real=True)
-    omega = sp.Symbol("omega", real=True)
-    n = ctx_sec3()["n"]
-    du_n = homogeneous_contact(n, 0, "eps_pn", "kappa_p")[0].subs(omega, 0)
-    du_s, dw = (e.subs(omega, 0) for e in homogeneous_contact(n, 0, "eps_pt", "kappa_p")[1:])
+    springs = _springs()
     eps, kap = _eps(), {i: sp.Symbol(f"kappa{i}", real=True) for i in (1, 2)}
     ee = {ij: eps[ij] - sp.Symbol(f"eps_pn{ij[0]}{ij[1]}", real=True) for ij in IJ}
     et = {ij: eps[ij] - sp.Symbol(f"eps_pt{ij[0]}{ij[1]}", real=True) for ij in IJ}
     ke = {i: kap[i] - sp.Symbol(f"kappa_p{i}", real=True) for i in (1, 2)}
-    springs = ((kn, du_n), (kt, du_s), (kr * R**2, dw))
 
-    v_inv = sp.Dummy("V_inv")
-    names = set(a) | set(b) | {N, R, kn, kt, kr}
-    for e in [e for _, e in springs] + [*ee.values(), *et.values(), *ke.values()]:
+    names = set(a) | set(b) | {N, R, kt, kr}
+    for e in [e for _, e in springs] + [k for k, _ in springs] + [*ee.values(), *et.values(), *ke.values()]:
         names |= e.free_symbols
-    names = [_SN, _CS, v_inv] + sorted(names - {THC}, key=str)
-    ring, *gens = sp.ring(names, sp.QQ)
-    g = dict(zip(names, gens))
-    trig = {sp.sin(THC): _SN, sp.cos(THC): _CS}
-
-    def poly(e):  # a polynomial in sin, cos of multiples of theta_c and the symbols, as a ring element
-        return ring.from_expr(sp.expand(sp.expand_trig(e)).xreplace(trig))
-
-    phi = 1 + sum(g[a[k - 1]] * poly(sp.cos(k * THC)) + g[b[k - 1]] * poly(sp.sin(k * THC))
-                  for k in range(1, order + 1))
-    weights = {}
-
-    def phi_int(f):  # int_0^{2 pi} Phi f d theta_c, f a ring element
-        out = {}
-        for mon, c in (f * phi).items():
-            p, q = mon[0], mon[1]
-            if p % 2 or q % 2:
-                continue
-            if (p, q) not in weights:  # N/(2 pi) int sin^p cos^q: a rational times N
-                weights[p, q] = sp.QQ.convert(_ring_monomial(p, q) / (2 * sp.pi))
-            key = (0, 0) + mon[2:]
-            out[key] = out.get(key, 0) + c * weights[p, q]
-        return ring.from_dict({k: c for k, c in out.items() if c}) * g[N]
-
+    ring = _Sec3Ring(names)
+    g, poly, phi_int = ring.g, ring.poly, ring.phi_int
+    ring.phi = 1 + sum(g[a[k - 1]] * poly(sp.cos(k * THC)) + g[b[k - 1]] * poly(sp.sin(k * THC))
+                       for k in range(1, order + 1))
     ring_springs = [(poly(k), poly(e)) for k, e in springs]
 
     def conjugate(x):  # d psi / d x, x = eps_ij or kappa_i
         terms = (k * phi_int(du * du.diff(g[x])) for k, du in ring_springs if du.diff(g[x]) != 0)
-        return sum(terms, ring.zero) * g[v_inv] / 2
+        return sum(terms, ring.ring.zero) * g[ring.v_inv] / 2
 
     E, T, K = ({k: poly(v) for k, v in d.items()} for d in (ee, et, ke))
-    Rg, kng, ktg, krg, vi = g[R], g[kn], g[kt], g[kr], g[v_inv]
-    SN, CS = g[_SN], g[_CS]
-    nr, tr = (-SN, CS), (CS, SN)  # n and t of ctx_sec3 in the ring
+    zero = ring.ring.zero
+    Rg, kng, ktg, krg, vi = g[R], g[S("kn")], g[kt], g[kr], g[ring.v_inv]
+    nr, tr = (-g[_SN], g[_CS]), (g[_CS], g[_SN])  # n and t of ctx_sec3 in the ring
     ni, ti = (lambda k: nr[k - 1]), (lambda k: tr[k - 1])
-
-    def expr(p):  # the ring element as the expanded sympy expression, 1/V for its generator
-        return p.as_expr().xreplace({v_inv: 1 / V})
 
     out = {"sigma": {}, "mu": {}, "harmonics": (a, b)}
     ok = True
     for i, j in IJ:
         printed = 2 * Rg**2 * vi * sum((kng * E[k, l] * phi_int(ni(i) * ni(j) * ni(k) * ni(l))
-                                        + ktg * T[k, l] * phi_int(ti(i) * ni(j) * ti(k) * ni(l)) for k, l in IJ),
-                                       ring.zero)
+                                        + ktg * T[k, l] * phi_int(ti(i) * ni(j) * ti(k) * ni(l)) for k, l in IJ), zero)
         diff = conjugate(eps[i, j]) - printed
-        want = 2 * Rg**3 * ktg * vi * sum((K[k] * phi_int(ti(i) * ni(j) * ni(k)) for k in (1, 2)), ring.zero)
+        want = 2 * Rg**3 * ktg * vi * sum((K[k] * phi_int(ti(i) * ni(j) * ni(k)) for k in (1, 2)), zero)
         ok &= diff == want
-        out["sigma"][i, j] = expr(diff)
+        out["sigma"][i, j] = ring.expr(diff)
     for i in (1, 2):
-        printed = 2 * Rg**4 * vi * (ktg + krg) * sum((K[j] * phi_int(ni(i) * ni(j)) for j in (1, 2)), ring.zero)
+        printed = 2 * Rg**4 * vi * (ktg + krg) * sum((K[j] * phi_int(ni(i) * ni(j)) for j in (1, 2)), zero)
         diff = conjugate(kap[i]) - printed
-        want = 2 * Rg**3 * ktg * vi * sum((T[k, l] * phi_int(ti(k) * ni(l) * ni(i)) for k, l in IJ), ring.zero)
+        want = 2 * Rg**3 * ktg * vi * sum((T[k, l] * phi_int(ti(k) * ni(l) * ni(i)) for k, l in IJ), zero)
         ok &= diff == want
-        out["mu"][(i,)] = expr(diff)
+        out["mu"][(i,)] = ring.expr(diff)
     out["coupling_ok"] = bool(ok)
     return out
 

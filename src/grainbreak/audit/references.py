@@ -17,7 +17,7 @@ from ..symbolic.symbols import S
 from . import micropolar
 from .context import Expected, sub
 from .dependencies import FROM_PRINTED, dependents, reads
-from .indices import THC, X1, X2, ctx_sec3, integrate_period
+from .indices import X1, X2, ctx_sec3
 
 __all__ = ["REFERENCES", "homogeneous_contact", "reads", "dependents"]
 
@@ -107,24 +107,14 @@ def _build_8_10(which, eps_plastic="eps_p"):
 
 @lru_cache(maxsize=None)
 def _psi_11_12():
-    """psi of (11)-(12): (1/2V) Int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 (shared by both)."""
-    du_n = homogeneous_contact(None, "eps_pn", "kappa_p")[0]
-    _, du_s, dw = homogeneous_contact(None, "eps_pt", "kappa_p")
-    R, V, N = S("R"), S("V"), S("N")
-    kn, kt, kr = S("kn"), S("kt"), S("kr")
-    Phi = N / (2 * sp.pi)
-    dens = (kn * du_n**2 / 2 + kt * du_s**2 / 2 + kr * R**2 * dw**2 / 2)
-    return integrate_period(dens * Phi) / (2 * V)
+    """d psi / d eps and d psi / d kappa at omega = 0, psi = (1/2V) Int Phi [kn du_en^2 + kt du_et^2 +
+    kr R^2 dw_e^2]/2 with Phi = N/(2 pi) (grainbreak.audit.micropolar.psi_conjugates; shared by both)."""
+    return micropolar.psi_conjugates()
 
 
 def _build_11_12(which):
     def build(ctx):
-        psi = _psi_11_12()
-        if which == "sigma":
-            comps = {(i, j): sp.diff(psi, sp.Symbol(f"eps{i}{j}", real=True)) for i in (1, 2) for j in (1, 2)}
-        else:
-            comps = {(i,): sp.diff(psi, sp.Symbol(f"kappa{i}", real=True)) for i in (1, 2)}
-        comps = {k: sp.expand(v.subs(sp.Symbol("omega", real=True), 0)) for k, v in comps.items()}
+        comps = dict(_psi_11_12()["sigma" if which == "sigma" else "mu"])
         return Expected(comps, "sigma = d psi / d eps, mu = d psi / d kappa (5)-(6) with "
                         "psi = (1/2V) Int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 and (8)-(10)",
                         mode="index", assumptions=[
