@@ -62,11 +62,16 @@ def test_equilibrium_residual_is_the_drop_symbolically(derived):
 
 
 def test_the_residual_is_simplified_as_sympy_does_and_zero_only_when_it_cancels_to_zero():
-    """The shortcut of equilibrium_facts: 0 for a rational function that is identically zero, sympy's
-    simplify for any other."""
+    """The shortcut of equilibrium_facts: 0 for a rational function that is identically zero (over the
+    rationals, tested in sympy's field of rational functions, or with sqrt(3) in it), sympy's simplify
+    for any other."""
     x, y = S("k1n"), S("k2n")
     zero = sp.expand(x / (x + y) + y / (x + y) - 1)
     assert zero != 0 and mechanics._simplified(zero) == 0
+    assert mechanics._simplified(x / (x + y) - 1 + y / (x + y)) is sp.S.Zero  # not expanded first
+    zero_sqrt3 = sp.sqrt(3) * (x + y) ** 2 / y - sp.sqrt(3) * (x**2 + 2 * x * y + y**2) / y
+    assert zero_sqrt3 != 0 and mechanics._simplified(zero_sqrt3) is sp.S.Zero
+    assert mechanics._simplified(sp.sqrt(3) * (x + y) ** 2 / y) == sp.simplify(sp.expand(sp.sqrt(3) * (x + y) ** 2 / y))
     for e in (sp.expand(x / (x + y) + y / (x + y)), sp.sin(x) ** 2 + sp.cos(x) ** 2 - x, (x**2 - y**2) / (x - y)):
         assert mechanics._simplified(e) == sp.simplify(e) != 0
 

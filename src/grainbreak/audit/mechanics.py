@@ -35,10 +35,16 @@ def _lin(d):
 
 
 def _simplified(e):
-    """sympy's simplify of e, or 0 at once when e cancels to 0 (a rational function that is identically
-    zero: simplify returns 0 for it too, after 0.77 s of CPU in (42)'s equilibrium fact
-    on a slow host)."""
-    return sp.S.Zero if sp.cancel(e) == 0 else sp.simplify(e)
+    """sympy's simplify of e expanded, or 0 at once when e is identically zero.  Zero is tested in
+    sympy's field of rational functions over the rationals (e rebuilt there operation by operation:
+    0.11 s of CPU for (42)'s equilibrium fact, against 0.31 s for expand and cancel (one run each), and simplify
+    would take 0.77 s more, on a slow host); where e has a coefficient outside the rationals (e.g.
+    sqrt(3)), by cancel of its expansion as before."""
+    try:
+        zero = sp.field(sorted(e.free_symbols, key=str), sp.QQ)[0].from_expr(e) == 0
+    except ValueError:  # not a rational function over QQ
+        zero = sp.cancel(sp.expand(e)) == 0
+    return sp.S.Zero if zero else sp.simplify(sp.expand(e))
 
 
 def equilibrium_facts(d):
@@ -49,7 +55,7 @@ def equilibrium_facts(d):
     pa = d["psi_after__paper_38__spring"]
     Rv = sp.diff(pa, v).subs(lin)
     Fb, Fa = sp.diff(d["psi_before"], D).subs(lin), sp.diff(pa, D).subs(lin)
-    return {"Rv_minus_drop": _simplified(sp.expand(Rv - (Fb - Fa))),
+    return {"Rv_minus_drop": _simplified(Rv - (Fb - Fa)),
             "Ru": sp.factor(sp.cancel(sp.diff(pa, u).subs(lin) / D)),
             "Ru_sec4": sp.factor(sp.cancel((sp.diff(pa, u).subs(lin) / D).subs(sec4_ratios()))),
             "ratio_sec4": sp.cancel((d["F_after0__paper_38__spring"] / d["k_pre"]).subs(sec4_ratios()))}
