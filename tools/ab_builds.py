@@ -10,7 +10,8 @@ folder at that revision and, with that venv's ``bin/`` first on ``PATH``, measur
 * a cold ``snakemake -j2`` (wall time, and the user and system CPU time of its whole process tree,
   from ``os.wait4``), the job count it reports, and the sha256 of ``results/manifest.json``;
 * three no-op runs (wall time, the interpreter's exit included);
-* a run after the first ``note:`` of ``paper/equations/eq30.yaml`` is edited (wall time).
+* a run after the note edit of ``bench_pipeline.py`` (its ``EQUATION``, ``EDITS["edit_equation_note"]``;
+  the reference workload is its ``REFERENCE`` too) (wall time).
 
 Each revision needs a venv of its own lock file (``pip install -r environment.lock`` and the package,
 editable, from any checkout: a job imports its own checkout's ``src/``). Alternating the two holds the
@@ -26,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import importlib.util
 import json
 import os
 import re
@@ -36,7 +38,15 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-REFERENCE = "import numpy, sympy, matplotlib.pyplot"
+
+
+def _bench():
+    """workflow/scripts/bench_pipeline.py as a module: the reference workload and the equation edit
+    are its facts, read here, not typed again."""
+    spec = importlib.util.spec_from_file_location("bench_pipeline", REPO / "workflow/scripts/bench_pipeline.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def _run(cmd: list[str], cwd: Path, env: dict) -> tuple[int, float, float, float, str]:
@@ -46,12 +56,13 @@ def _run(cmd: list[str], cwd: Path, env: dict) -> tuple[int, float, float, float
         p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=err)
         _, status, usage = os.wait4(p.pid, 0)
         wall = time.perf_counter() - t
+        p.returncode = os.waitstatus_to_exitcode(status)  # reaped here: Popen must not wait for it again
         err.seek(0)
         text = err.read().decode(errors="replace")
-    return os.waitstatus_to_exitcode(status), wall, usage.ru_utime, usage.ru_stime, text
+    return p.returncode, wall, usage.ru_utime, usage.ru_stime, text
 
 
-def measure(rev: str, venv: Path, label: str) -> dict:
+def measure(rev: str, venv: Path, label: str, bench) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("VIRTUAL_ENV", "PYTHONPATH")}
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     with tempfile.TemporaryDirectory(prefix=f"ab-{label}-") as tmp:
@@ -61,7 +72,7 @@ def measure(rev: str, venv: Path, label: str) -> dict:
         sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=work, check=True,
                              capture_output=True, text=True).stdout.strip()
         out: dict = {"label": label, "rev": sha, "venv": str(venv)}
-        _, _, ref_user, ref_sys, _ = _run([str(venv / "bin" / "python"), "-c", REFERENCE], work, env)
+        _, _, ref_user, ref_sys, _ = _run([str(venv / "bin" / "python"), "-c", bench.REFERENCE], work, env)
         out["reference_cpu_s"] = round(ref_user + ref_sys, 3)
         rc, wall, user, system, err = _run(["snakemake", "-j2"], work, env)
         out["cold"] = {"rc": rc, "wall_s": round(wall, 3), "user_s": round(user, 3), "sys_s": round(system, 3)}
@@ -72,8 +83,13 @@ def measure(rev: str, venv: Path, label: str) -> dict:
         out["jobs"] = int(steps[-1][1]) if steps else None
         out["manifest_sha256"] = hashlib.sha256((work / "results" / "manifest.json").read_bytes()).hexdigest()
         out["noop_s"] = [round(_run(["snakemake", "-j2"], work, env)[1], 3) for _ in range(3)]
-        eq30 = work / "paper" / "equations" / "eq30.yaml"
-        eq30.write_text(eq30.read_text().replace("note: '", "note: '(edited) ", 1))
+        old, new = bench.EDITS["edit_equation_note"]
+        eq = work / bench.EQUATION
+        text = eq.read_text()
+        if old not in text:
+            out["note_edit_run"] = {"rc": None, "skipped": f"{bench.EQUATION} of {sha} has no {old!r}"}
+            return out
+        eq.write_text(text.replace(old, new, 1))
         rc, wall, *_ = _run(["snakemake", "-j2"], work, env)
         out["note_edit_run"] = {"rc": rc, "wall_s": round(wall, 3)}
     return out
@@ -92,10 +108,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"ab_builds.py: {spec!r}: expected REV:VENV with VENV/bin/snakemake", file=sys.stderr)
             return 2
         sides.append((rev, Path(venv).resolve()))
-    runs = []
+    bench, runs = _bench(), []
     for i in range(args.repeat):
         for label, (rev, venv) in zip("AB", sides):
-            r = measure(rev, venv, f"{label}{i + 1}")
+            r = measure(rev, venv, f"{label}{i + 1}", bench)
             runs.append(r)
             c = r["cold"]
             print(f"{r['label']} {r['rev']}: reference {r['reference_cpu_s']} s; cold rc {c['rc']} {c['wall_s']} s "

@@ -176,7 +176,8 @@ def psi_conjugates():
     for psi = (1/2V) int Phi [kn du_en^2 + kt du_et^2 + kr R^2 dw_e^2]/2 with the isotropic Phi = N/(2 pi)
     and (8)-(10) (normal part with eps^pn, tangential part with eps^pt): {'sigma': {(i, j): expanded
     expression}, 'mu': {(i,): ...}}.  psi and its derivatives in _Sec3Ring: the expressions that sympy's
-    diff of the integrated psi, expanded, gives (the same srepr), in 0.05 s against 0.8 s of CPU."""
+    diff of the integrated psi, expanded, gives (the same srepr), in 0.12-0.16 s against 0.84 s of CPU
+    on a slow host (2026-12-24)."""
     springs = _springs()  # omega = 0 before d / d eps, d / d kappa or after: the same
     ring = _Sec3Ring(set().union(*(e.free_symbols | k.free_symbols for k, e in springs)) | {S("N")})
     g = ring.g

@@ -27,8 +27,7 @@ import numpy as np
 from ..core.errors import SolverError
 
 __all__ = ["RES_TOL", "RES_ACCEPT", "COND_MAX", "CRIT_TOL", "condition_number", "equilibrate", "equilibrate_robust",
-           "locate",
-           "shorten"]
+           "locate", "shorten"]
 
 RES_TOL = 1e-12      # Newton: max |residual| / force scale
 RES_ACCEPT = 1e-10   # accepted if Newton stalls (roundoff) below this
